@@ -1,0 +1,46 @@
+add_library(haptic_engine SHARED
+  src/errors.cpp
+  src/units.cpp
+  src/config.cpp
+  src/device_profile.cpp
+  src/interfaces.cpp
+  src/scene_loader.cpp
+  src/registry.cpp
+  src/safety.cpp
+  src/recorder.cpp
+  src/engine.cpp
+  src/servo_loop.cpp
+)
+add_library(haptic::engine ALIAS haptic_engine)
+set_target_properties(haptic_engine PROPERTIES OUTPUT_NAME haptic_engine EXPORT_NAME engine
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(haptic_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# JSON_DIAGNOSTICS changes nlohmann-json's ABI: every user must agree.
+target_compile_definitions(haptic_engine PUBLIC JSON_DIAGNOSTICS=1)
+target_compile_definitions(haptic_engine PRIVATE
+  HAPTIC_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/devices"
+  HAPTIC_PLUGIN_SUBDIR="haptic/plugins"
+  HAPTIC_DATA_RELATIVE_TO_LIB="../${CMAKE_INSTALL_DATADIR}/haptic")
+target_link_libraries(haptic_engine
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} pthread)
+
+add_subdirectory(bench)
+add_subdirectory(cli)
+
+install(TARGETS haptic_engine EXPORT HapticEngineTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/haptic DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT HapticEngineTargets NAMESPACE haptic:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HapticEngine)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/HapticEngineConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/HapticEngineConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HapticEngine)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/HapticEngineConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/HapticEngineConfig.cmake ${PROJECT_BINARY_DIR}/HapticEngineConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/HapticEngine)

@@ -1,0 +1,39 @@
+#pragma once
+// Subcommands of `haptic` register themselves: each file defines one
+// subcommand and a static CommandRegistration, so adding a command touches
+// no other file.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "haptic/registry.hpp"
+#include "haptic/scene.hpp"
+
+namespace haptic::cli {
+
+using CommandSetup = void (*)(CLI::App& app);
+
+std::vector<CommandSetup>& command_setups();
+
+struct CommandRegistration {
+  explicit CommandRegistration(CommandSetup setup) { command_setups().push_back(setup); }
+};
+
+// Options every scene command shares.
+struct SceneOptions {
+  std::string scene;
+  std::vector<std::string> overrides;     // --set PATH=VALUE
+  std::vector<std::string> plugin_paths;  // --plugin-path DIR
+};
+void add_scene_options(CLI::App& command, SceneOptions& options);
+
+// The scene with its overrides, and a registry that also searches the
+// scene's and the command line's plugin directories.
+Scene load(const SceneOptions& options);
+PluginRegistry& registry(const SceneOptions& options);
+
+// Exit with `code` after a message was printed.
+[[noreturn]] void exit_with(int code);
+
+}  // namespace haptic::cli

@@ -1,0 +1,133 @@
+// haptic run SCENE: run a scene on its device, in real time or --fast, and
+// print (and optionally write) what happened.
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "haptic/engine.hpp"
+#include "haptic/errors.hpp"
+#include "haptic/recorder.hpp"
+#include "haptic/servo_loop.hpp"
+
+namespace haptic::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+// --stabilizer NAME replaces the scene's stabilizer; keys the new plugin does
+// not know are dropped (and named), the rest are kept.
+void replace_stabilizer(Scene& scene, const std::string& name, PluginRegistry& registry) {
+  if (name.empty() || name == scene.stabilizer.plugin) return;
+  const PluginInfo& info = registry.get(PluginKind::stabilizer, name);
+  nlohmann::json kept = nlohmann::json::object();
+  std::string dropped;
+  for (const auto& [key, value] : scene.stabilizer.config.items()) {
+    bool known = false;
+    for (std::size_t i = 0; i < info.descriptor->key_count; ++i)
+      known = known || key == info.descriptor->keys[i].name;
+    if (known) kept[key] = value;
+    else dropped += (dropped.empty() ? "" : ", ") + key;
+  }
+  if (!dropped.empty())
+    std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n", name.c_str(),
+                 dropped.c_str());
+  scene.stabilizer.plugin = name;
+  scene.stabilizer.config = kept;
+}
+
+void setup(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run a scene (real time by default, --fast to simulate)");
+  struct Options {
+    SceneOptions scene;
+    std::string stabilizer;
+    double duration_s = std::nan("");
+    bool fast = false;
+    std::string record;
+    std::string json;
+  };
+  auto o = std::make_shared<Options>();
+  add_scene_options(*cmd, o->scene);
+  cmd->add_option("--stabilizer", o->stabilizer, "Use this stabilizer plugin instead of the scene's");
+  cmd->add_option("--duration", o->duration_s, "Seconds to run (default: the scene's duration)");
+  cmd->add_flag("--fast", o->fast, "Simulate as fast as possible (simulated devices only)");
+  cmd->add_option("--record", o->record, "Write the per-tick log to this CSV file")->type_name("FILE.csv");
+  cmd->add_option("--json", o->json, "Write the run's figures to this JSON file")->type_name("FILE");
+  cmd->callback([o] {
+    Scene scene = load(o->scene);
+    PluginRegistry& reg = registry(o->scene);
+    replace_stabilizer(scene, o->stabilizer, reg);
+    auto engine = Engine::from_scene(scene, reg);
+    if (o->fast && !engine->device().is_simulated())
+      throw Error("--fast needs a simulated device; \"" + scene.device.plugin +
+                  "\" is real hardware and runs in real time");
+
+    RunOptions run_options;
+    run_options.duration_s = std::isnan(o->duration_s) ? scene.duration_s : o->duration_s;
+    if (!(run_options.duration_s > 0)) throw Error("--duration must be positive");
+    run_options.realtime = !o->fast;
+    run_options.stop_requested = &g_stop;
+    const double rate = engine->device().info().rate_hz;
+    std::unique_ptr<Recorder> recorder;
+    if (!o->record.empty()) {
+      recorder = std::make_unique<Recorder>(
+          engine->record_columns(), static_cast<std::size_t>(std::ceil(run_options.duration_s * rate)) + 1);
+      run_options.recorder = recorder.get();
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const RunReport report = run(*engine, run_options);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+
+    std::printf("%s: %zu ticks, %.3f s simulated in %.3f s (%.0fx real time)\n", scene.name.c_str(),
+                report.ticks, report.simulated_s, report.wall_s,
+                report.wall_s > 0 ? report.simulated_s / report.wall_s : 0.0);
+    const TickRecord& last = engine->last();
+    std::printf("  last tick: position (%.3f, %.3f, %.3f) mm, force (%.3f, %.3f, %.3f) N, %zu contact(s)\n",
+                last.device.position_m.x() * 1e3, last.device.position_m.y() * 1e3,
+                last.device.position_m.z() * 1e3, last.applied_force_N.x(), last.applied_force_N.y(),
+                last.applied_force_N.z(), last.contact_count);
+    if (run_options.realtime)
+      std::printf("  period error: p50 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us; %zu overrun(s)\n",
+                  report.period.p50_us, report.period.p99_us, report.period.p99_9_us,
+                  report.period.max_us, report.period.overruns);
+    if (recorder) {
+      recorder->write_csv(o->record);
+      std::printf("  log: %s (%zu rows, %zu columns)\n", o->record.c_str(), recorder->rows(),
+                  recorder->columns().size());
+    }
+    if (!o->json.empty()) {
+      nlohmann::json out = {
+          {"scene", scene.name},
+          {"ticks", report.ticks},
+          {"simulated_s", report.simulated_s},
+          {"wall_s", report.wall_s},
+          {"realtime", run_options.realtime},
+          {"period_error_us",
+           {{"p50", report.period.p50_us}, {"p99", report.period.p99_us},
+            {"p99_9", report.period.p99_9_us}, {"max", report.period.max_us}}},
+          {"overruns", report.period.overruns},
+          {"skipped_periods", report.period.skipped_periods},
+          {"stop_reason", report.stop_reason},
+      };
+      std::ofstream(o->json) << out.dump(2) << "\n";
+    }
+    if (!report.stop_reason.empty()) {
+      std::fprintf(stderr, "haptic: stopped with zero force: %s\n", report.stop_reason.c_str());
+      exit_with(2);
+    }
+  });
+}
+
+const CommandRegistration registration{&setup};
+
+}  // namespace
+}  // namespace haptic::cli

@@ -1,0 +1,57 @@
+// haptic validate SCENE: parse, resolve and build every plugin instance
+// without starting the device; a summary, or the first error and exit 1.
+#include <cmath>
+#include <cstdio>
+
+#include "command.hpp"
+#include "haptic/engine.hpp"
+
+namespace haptic::cli {
+namespace {
+
+const char* shape_name(ShapeType s) {
+  switch (s) {
+    case ShapeType::plane: return "plane";
+    case ShapeType::box: return "box";
+    case ShapeType::sphere: return "sphere";
+    case ShapeType::cylinder: return "cylinder";
+    case ShapeType::capsule: return "capsule";
+    case ShapeType::convex_hull: return "convex_hull";
+    case ShapeType::mesh: return "mesh";
+  }
+  return "?";
+}
+
+void setup(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Check a scene and print what it resolves to");
+  auto options = std::make_shared<SceneOptions>();
+  add_scene_options(*cmd, *options);
+  cmd->callback([options] {
+    const Scene scene = load(*options);
+    auto engine = Engine::from_scene(scene, registry(*options));
+    const DeviceInfo& d = engine->device().info();
+    std::printf("%s: ok\n", options->scene.c_str());
+    std::printf("  name        %s\n", scene.name.c_str());
+    std::printf("  duration    %g s\n", scene.duration_s);
+    std::printf("  device      %s (%s): %d DoF, %g Hz, encoder %g mm, max %g N, continuous %g N",
+                scene.device.plugin.c_str(), d.model.c_str(), d.dof, d.rate_hz,
+                d.encoder_resolution_m * 1e3, d.max_force_N, d.continuous_force_N);
+    if (std::isfinite(d.damping_N_s_per_m))
+      std::printf(", b_m %g N*s/m (k_p = 2 b_m/T = %g N/mm)", d.damping_N_s_per_m,
+                  2.0 * d.damping_N_s_per_m * d.rate_hz / 1000.0);
+    std::printf("\n  collision   %s\n", scene.collision.plugin.c_str());
+    std::printf("  stabilizer  %s\n", scene.stabilizer.plugin.c_str());
+    std::printf("  objects     %zu\n", scene.objects.size());
+    for (const auto& o : scene.objects)
+      std::printf("    %-14s %-11s stiffness %g N/mm, damping %g N*s/m\n", o.name.c_str(),
+                  shape_name(o.shape), o.material.stiffness_N_per_m / 1000.0,
+                  o.material.damping_N_s_per_m);
+    if (scene.operator_spec.is_object() && scene.operator_spec.contains("type"))
+      std::printf("  operator    %s\n", scene.operator_spec["type"].dump().c_str());
+  });
+}
+
+const CommandRegistration registration{&setup};
+
+}  // namespace
+}  // namespace haptic::cli

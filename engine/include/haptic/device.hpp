@@ -1,0 +1,75 @@
+#pragma once
+// An impedance-type haptic device: the engine reads its position and writes
+// a force. World frame as OpenHaptics: x right, y up, z toward the user.
+// Everything in SI; a driver converts at its own boundary.
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include <Eigen/Core>
+#include <boost/config.hpp>
+
+#include "haptic/signals.hpp"
+
+namespace haptic {
+
+struct DeviceInfo {
+  std::string model;
+  int dof = 3;                                  // actuated axes
+  double rate_hz = 1000.0;                      // nominal servo rate
+  double max_force_N = 0.0;                     // peak force, per axis norm
+  double continuous_force_N = 0.0;              // sustainable force
+  double encoder_resolution_m = 0.0;            // position quantum at the tip
+  double damping_N_s_per_m = std::numeric_limits<double>::quiet_NaN();  // physical b_m, NaN = unknown
+  double mass_kg = std::numeric_limits<double>::quiet_NaN();            // apparent tip mass
+  double friction_N = std::numeric_limits<double>::quiet_NaN();         // Coulomb friction
+  int delay_samples = 0;                        // computation delay the device adds
+};
+
+struct DeviceState {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // measured (quantized)
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();
+  std::uint32_t buttons = 0;
+  double time_s = 0.0;                                   // device time stamp
+};
+
+// Called by a device that has its own servo scheduler (the Phantom's) once
+// per period; returns false to stop the scheduler.
+using ServoCallback = bool (*)(void* user) noexcept;
+
+// Lifecycle (the engine calls these in order): open -> enable_forces ->
+// {read, write}* -> disable_forces -> close. open() and enable_forces() may
+// throw DeviceError; read() and write() never throw and never allocate: they
+// return false on a fault and last_error() says why.
+class BOOST_SYMBOL_VISIBLE Device : public SignalSource {
+ public:
+  ~Device() override;
+
+  virtual const DeviceInfo& info() const = 0;
+
+  virtual void open() = 0;
+  virtual void enable_forces() = 0;
+  virtual void disable_forces() noexcept = 0;
+  virtual void close() noexcept = 0;
+
+  virtual bool read(DeviceState& out) noexcept = 0;
+  // The force to hold until the next write, in N (world frame).
+  virtual bool write(const Eigen::Vector3d& force_N) noexcept = 0;
+  virtual std::string last_error() const;
+
+  // Simulated devices integrate their physics here: `dt_s` seconds with the
+  // last written force held (zero-order hold). Hardware ignores it.
+  virtual bool is_simulated() const;
+  virtual void advance(double dt_s) noexcept;
+  // Back to the initial state (simulated devices), with a new random seed.
+  virtual void reset(std::uint64_t seed);
+
+  // Devices whose vendor library runs the servo thread (OpenHaptics) report
+  // true and call `tick(user)` from it until it returns false or
+  // stop_scheduler() is called.
+  virtual bool has_own_scheduler() const;
+  virtual void start_scheduler(ServoCallback tick, void* user);
+  virtual void stop_scheduler() noexcept;
+};
+
+}  // namespace haptic

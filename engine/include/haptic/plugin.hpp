@@ -1,0 +1,69 @@
+#pragma once
+// What a plugin library exports: one descriptor, reached through the
+// Boost.DLL alias `haptic_plugin_descriptor`. The registry reads
+// `abi_version` (always the first member) before it touches anything else
+// and refuses a library built against another version of these headers.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <boost/config.hpp>
+#include <nlohmann/json.hpp>
+
+#include "haptic/collision.hpp"
+#include "haptic/config.hpp"
+#include "haptic/device.hpp"
+#include "haptic/scene_object.hpp"
+#include "haptic/stabilizer.hpp"
+
+namespace haptic {
+
+// Bump whenever any interface header changes layout or virtual functions.
+inline constexpr std::uint32_t kPluginAbiVersion = 1;
+
+enum class PluginKind : std::uint32_t { device = 1, collision = 2, stabilizer = 3 };
+
+BOOST_SYMBOL_VISIBLE const char* to_string(PluginKind kind);
+
+// Everything a factory may use to build an instance.
+struct PluginContext {
+  const Config* config = nullptr;          // validated, SI
+  std::filesystem::path scene_dir;         // relative files (meshes, libraries) resolve here
+  std::uint64_t seed = 1;                  // for randomized models (operator noise)
+  const DeviceInfo* device = nullptr;      // collision + stabilizer: the device they serve
+  std::span<const SceneObject> objects;    // collision: the scene's objects
+  const nlohmann::json* operator_spec = nullptr;  // device: the scene's "operator" section
+  std::string operator_where;              // file + path of operator_spec, for messages
+};
+
+struct PluginDescriptor {
+  std::uint32_t abi_version;  // must stay first: read before anything else
+  PluginKind kind;
+  const char* name;
+  const char* version;
+  const char* description;  // one line
+  const ConfigKey* keys;
+  std::size_t key_count;
+  // Exactly the one matching `kind` is set. May throw (SceneError, DeviceError).
+  std::unique_ptr<Device> (*create_device)(const PluginContext&);
+  std::unique_ptr<CollisionBackend> (*create_collision)(const PluginContext&);
+  std::unique_ptr<Stabilizer> (*create_stabilizer)(const PluginContext&);
+};
+
+using DescriptorFunction = const PluginDescriptor*();
+
+}  // namespace haptic
+
+// In a plugin's source: HAPTIC_EXPORT_PLUGIN(function) where `function`
+// returns `const haptic::PluginDescriptor*`. A plugin built as a static
+// library for embedding (HAPTIC_STATIC_PLUGIN) exports nothing; the
+// application passes the function to PluginRegistry::register_static().
+#ifdef HAPTIC_STATIC_PLUGIN
+#define HAPTIC_EXPORT_PLUGIN(function)
+#else
+#include <boost/dll/alias.hpp>
+#define HAPTIC_EXPORT_PLUGIN(function) BOOST_DLL_ALIAS(function, haptic_plugin_descriptor)
+#endif

@@ -1,0 +1,48 @@
+#pragma once
+// The safety layer between every stabilizer and the device: whatever a
+// plugin computes, the device only ever sees a finite force within its
+// limits. Core, not per plugin. Never allocates or throws.
+#include <limits>
+
+#include <Eigen/Core>
+#include <boost/config.hpp>
+
+#include "haptic/device.hpp"
+
+namespace haptic {
+
+struct SafetyOptions {
+  double max_force_N = std::numeric_limits<double>::infinity();         // peak clamp (device peak when inf)
+  double continuous_force_N = std::numeric_limits<double>::infinity();  // thermal RMS limit (device's when inf)
+  double thermal_time_constant_s = 10.0;   // averaging window of the continuous limit
+  double max_force_rate_N_per_s = std::numeric_limits<double>::infinity();
+  double ramp_time_s = 0.0;                // force ramp at start
+  double ramp_arm_force_N = 0.5;           // ramp starts only once |command| is below this
+};
+
+class BOOST_SYMBOL_VISIBLE SafetyFilter {
+ public:
+  SafetyFilter(const DeviceInfo& device, const SafetyOptions& options);
+
+  // The force to send, given what the stabilizer commanded over `period_s`.
+  // A non-finite command latches a fault and returns zero from then on.
+  Eigen::Vector3d filter(const Eigen::Vector3d& commanded_N, double period_s) noexcept;
+
+  bool faulted() const { return fault_ != nullptr; }
+  const char* fault_reason() const { return fault_ ? fault_ : ""; }
+  void trip(const char* reason) noexcept;
+  void reset() noexcept;
+  const SafetyOptions& options() const { return options_; }
+  // Thermal state: low-pass of |F|^2, N^2.
+  double mean_square_force() const { return mean_square_N2_; }
+
+ private:
+  SafetyOptions options_;
+  const char* fault_ = nullptr;
+  Eigen::Vector3d last_N_ = Eigen::Vector3d::Zero();
+  double mean_square_N2_ = 0.0;
+  double ramp_elapsed_s_ = 0.0;
+  bool ramp_armed_ = false;
+};
+
+}  // namespace haptic

@@ -1,0 +1,42 @@
+#pragma once
+// Runs an engine for a duration: as fast as possible (simulated devices), in
+// real time on the monotonic clock, or driven by the device's own scheduler.
+#include <atomic>
+#include <cstddef>
+#include <string>
+
+#include <boost/config.hpp>
+
+#include "haptic/engine.hpp"
+#include "haptic/recorder.hpp"
+
+namespace haptic {
+
+struct PeriodStats {
+  double p50_us = 0.0, p99_us = 0.0, p99_9_us = 0.0, max_us = 0.0;  // |period - nominal|
+  std::size_t overruns = 0;      // ticks that started a whole period late
+  std::size_t skipped_periods = 0;
+  std::size_t ticks = 0;
+};
+
+struct RunOptions {
+  double duration_s = 10.0;
+  bool realtime = false;       // false: simulate as fast as possible
+  Recorder* recorder = nullptr;
+  std::size_t max_consecutive_overruns = 10;  // then stop with zero force
+  // Set by another thread or a signal handler: the loop zeroes the force and
+  // stops at the next tick.
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+struct RunReport {
+  std::size_t ticks = 0;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  PeriodStats period;
+  std::string stop_reason;  // "" when the duration elapsed
+};
+
+BOOST_SYMBOL_VISIBLE RunReport run(Engine& engine, const RunOptions& options);
+
+}  // namespace haptic

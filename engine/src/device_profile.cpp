@@ -1,0 +1,47 @@
+#include "haptic/device_profile.hpp"
+
+#include <array>
+#include <limits>
+
+namespace haptic {
+namespace {
+constexpr double kInf = 1e300;
+constexpr std::array kKeys{
+    ConfigKey{"model", ConfigType::string, "", "\"unnamed device\"", "device model, for reports"},
+    ConfigKey{"dof", ConfigType::integer, "", "3", "actuated axes (x, then y, then z)", 1, 3},
+    ConfigKey{"rate", ConfigType::quantity, "Hz", "1 kHz", "servo rate", 1.0, 100000.0},
+    ConfigKey{"encoder_resolution", ConfigType::quantity, "m", "0 m",
+              "position quantum at the tip (0 = none)", 0.0, 0.01},
+    ConfigKey{"damping", ConfigType::quantity, "N*s/m", "auto",
+              "physical viscous damping b_m (auto = unknown)", 0.0, kInf},
+    ConfigKey{"mass", ConfigType::quantity, "kg", "auto", "apparent tip mass (auto = unknown)",
+              1e-6, 100.0},
+    ConfigKey{"friction", ConfigType::quantity, "N", "auto",
+              "Coulomb friction at the tip (auto = unknown)", 0.0, 100.0},
+    ConfigKey{"max_force", ConfigType::quantity, "N", "", "peak force", 0.0, 1000.0},
+    ConfigKey{"continuous_force", ConfigType::quantity, "N", "auto",
+              "sustainable force (auto = max_force)", 0.0, 1000.0},
+    ConfigKey{"delay_samples", ConfigType::integer, "", "0",
+              "computation delay of the force path, whole samples", 0, 100},
+};
+}  // namespace
+
+std::span<const ConfigKey> device_profile_keys() { return kKeys; }
+
+DeviceInfo device_info_from_config(const Config& config) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  DeviceInfo info;
+  info.model = config.string("model");
+  info.dof = static_cast<int>(config.integer("dof"));
+  info.rate_hz = config.number("rate");
+  info.encoder_resolution_m = config.number("encoder_resolution");
+  info.damping_N_s_per_m = config.number_or("damping", nan);
+  info.mass_kg = config.number_or("mass", nan);
+  info.friction_N = config.number_or("friction", nan);
+  info.max_force_N = config.number("max_force");
+  info.continuous_force_N = config.number_or("continuous_force", info.max_force_N);
+  info.delay_samples = static_cast<int>(config.integer("delay_samples"));
+  return info;
+}
+
+}  // namespace haptic

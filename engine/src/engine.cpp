@@ -1,0 +1,218 @@
+#include "haptic/engine.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "haptic/errors.hpp"
+
+namespace haptic {
+namespace {
+constexpr std::size_t kMaxSignals = 64;  // per component, in record_row()
+
+const char* const kEngineColumns[] = {
+    "time_s",      "x_m",         "y_m",         "z_m",          "vx_m_per_s",  "vy_m_per_s",
+    "vz_m_per_s",  "fx_cmd_N",    "fy_cmd_N",    "fz_cmd_N",     "fx_N",        "fy_N",
+    "fz_N",        "penetration_m", "contact",   "contacts",     "proxy_x_m",   "proxy_y_m",
+    "proxy_z_m",
+};
+constexpr std::size_t kEngineColumnCount = std::size(kEngineColumns);
+}  // namespace
+
+Engine::Engine(std::unique_ptr<Device> device, std::unique_ptr<CollisionBackend> collision,
+               std::unique_ptr<Stabilizer> stabilizer, EngineOptions options)
+    : device_(std::move(device)),
+      collision_(std::move(collision)),
+      stabilizer_(std::move(stabilizer)),
+      options_(options),
+      safety_(device_ ? device_->info() : DeviceInfo{}, options.safety) {
+  if (!device_ || !collision_ || !stabilizer_)
+    throw Error("engine: a device, a collision backend and a stabilizer are all required");
+  contacts_.resize(std::max<std::size_t>(1, std::min(options_.max_contacts, collision_->capacity())));
+  device_signal_count_ = std::min(kMaxSignals, device_->signal_names().size());
+  stabilizer_signal_count_ = std::min(kMaxSignals, stabilizer_->signal_names().size());
+}
+
+Engine::~Engine() { stop(); }
+
+std::unique_ptr<Stabilizer> Engine::make_stabilizer(const Scene& scene, const PluginSection& section,
+                                                    PluginRegistry& registry,
+                                                    const DeviceInfo& device) {
+  PluginContext context;
+  context.scene_dir = scene.directory();
+  context.seed = scene.seed;
+  context.device = &device;
+  context.objects = scene.objects;
+  return registry.create_stabilizer(section, context);
+}
+
+std::unique_ptr<Engine> Engine::from_scene(const Scene& scene, PluginRegistry& registry) {
+  for (const auto& dir : scene.plugin_paths) registry.add_search_dir(dir);
+
+  PluginContext device_context;
+  device_context.scene_dir = scene.directory();
+  device_context.seed = scene.seed;
+  device_context.objects = scene.objects;
+  device_context.operator_spec = &scene.operator_spec;
+  device_context.operator_where = scene.file.string() + ": operator";
+  auto device = registry.create_device(scene.device, device_context);
+  const DeviceInfo info = device->info();
+
+  PluginContext collision_context = device_context;
+  collision_context.operator_spec = nullptr;
+  collision_context.device = &info;
+  auto collision = registry.create_collision(scene.collision, collision_context);
+  auto stabilizer = make_stabilizer(scene, scene.stabilizer, registry, info);
+
+  EngineOptions options;
+  options.max_contacts = std::max<std::size_t>(collision->capacity(), 1);
+  return std::make_unique<Engine>(std::move(device), std::move(collision), std::move(stabilizer),
+                                  options);
+}
+
+void Engine::start() {
+  if (started_) return;
+  device_->open();
+  try {
+    device_->enable_forces();
+  } catch (...) {
+    device_->close();
+    throw;
+  }
+  started_ = true;
+  stopped_ = false;
+}
+
+void Engine::stop() noexcept {
+  if (!started_ || stopped_) return;
+  device_->write(Eigen::Vector3d::Zero());
+  device_->disable_forces();
+  device_->close();
+  stopped_ = true;
+}
+
+void Engine::fail(const char* component, const std::string& message) noexcept {
+  device_->write(Eigen::Vector3d::Zero());
+  last_.applied_force_N.setZero();
+  safety_.trip(component);
+  try {
+    if (fault_.empty()) fault_ = std::string(component) + ": " + message;
+  } catch (...) {
+  }
+  stop();
+}
+
+void Engine::emergency_stop(const char* reason) noexcept {
+  if (!started_ || stopped_) return;
+  fail("emergency stop", reason ? reason : "requested");
+}
+
+bool Engine::tick(double period_s) noexcept {
+  if (!started_ || stopped_) return false;
+  DeviceState state;
+  if (!device_->read(state)) {
+    fail("device", device_->last_error());
+    return false;
+  }
+  if (!state.position_m.allFinite() || !state.velocity_m_per_s.allFinite()) {
+    fail("device", "non-finite position or velocity (NaN or Inf) read from the device");
+    return false;
+  }
+  const std::size_t n = collision_->query(state.position_m, contacts_);
+  TickInput in;
+  in.period_s = period_s;
+  in.time_s = last_.time_s + period_s;
+  in.device = &state;
+  in.contacts = std::span<const Contact>(contacts_.data(), n);
+  in.previous_force_N = last_.applied_force_N;
+
+  Eigen::Vector3d force = stabilizer_->compute(in);
+  if (blending_from_) {
+    // Cross-fade the old stabilizer out and the new one in (HAPI-style blended swap).
+    const Eigen::Vector3d old_force = blending_from_->compute(in);
+    blend_elapsed_s_ += period_s;
+    const double w = options_.swap_blend_s > 0 ? std::clamp(blend_elapsed_s_ / options_.swap_blend_s, 0.0, 1.0) : 1.0;
+    force = (1.0 - w) * old_force + w * force;
+    if (w >= 1.0) retired_ = std::move(blending_from_);
+  }
+  const Eigen::Vector3d applied = safety_.filter(force, period_s);
+  if (safety_.faulted()) {
+    fail("safety", safety_.fault_reason());
+    return false;
+  }
+  if (!device_->write(applied)) {
+    fail("device", device_->last_error());
+    return false;
+  }
+
+  last_.time_s = in.time_s;
+  last_.device = state;
+  last_.proxy_m = collision_->proxy_position();
+  last_.commanded_force_N = force;
+  last_.applied_force_N = applied;
+  last_.contact_count = n;
+  double depth = 0.0;
+  for (std::size_t i = 0; i < n; ++i) depth = std::max(depth, contacts_[i].depth_m);
+  last_.penetration_m = depth;
+  return true;
+}
+
+std::unique_ptr<Stabilizer> Engine::swap_stabilizer(std::unique_ptr<Stabilizer> next) noexcept {
+  if (!next) return nullptr;
+  std::unique_ptr<Stabilizer> released;
+  if (blending_from_) released = std::move(blending_from_);  // a swap during a blend drops the oldest
+  blending_from_ = std::move(stabilizer_);
+  stabilizer_ = std::move(next);
+  blend_elapsed_s_ = 0.0;
+  if (options_.swap_blend_s <= 0.0) retired_ = std::move(blending_from_);
+  return released;
+}
+
+std::unique_ptr<Stabilizer> Engine::take_retired() noexcept { return std::move(retired_); }
+
+void Engine::reset(std::uint64_t seed) {
+  device_->reset(seed);
+  collision_->reset();
+  stabilizer_->reset();
+  if (blending_from_) retired_ = std::move(blending_from_);
+  safety_.reset();
+  last_ = TickRecord{};
+  fault_.clear();
+}
+
+std::vector<std::string> Engine::record_columns() const {
+  std::vector<std::string> columns(std::begin(kEngineColumns), std::end(kEngineColumns));
+  const auto& device_names = device_->signal_names();
+  for (std::size_t i = 0; i < device_signal_count_; ++i) columns.push_back("device." + device_names[i]);
+  const auto& stabilizer_names = stabilizer_->signal_names();
+  for (std::size_t i = 0; i < stabilizer_signal_count_; ++i)
+    columns.push_back("stabilizer." + stabilizer_names[i]);
+  return columns;
+}
+
+void Engine::record_row(std::span<double> row) const noexcept {
+  const std::size_t needed = kEngineColumnCount + device_signal_count_ + stabilizer_signal_count_;
+  if (row.size() < needed) return;
+  const TickRecord& r = last_;
+  const double values[kEngineColumnCount] = {
+      r.time_s,
+      r.device.position_m.x(), r.device.position_m.y(), r.device.position_m.z(),
+      r.device.velocity_m_per_s.x(), r.device.velocity_m_per_s.y(), r.device.velocity_m_per_s.z(),
+      r.commanded_force_N.x(), r.commanded_force_N.y(), r.commanded_force_N.z(),
+      r.applied_force_N.x(), r.applied_force_N.y(), r.applied_force_N.z(),
+      r.penetration_m, r.contact_count > 0 ? 1.0 : 0.0, static_cast<double>(r.contact_count),
+      r.proxy_m.x(), r.proxy_m.y(), r.proxy_m.z(),
+  };
+  std::copy(std::begin(values), std::end(values), row.begin());
+  device_->read_signals(row.subspan(kEngineColumnCount, device_signal_count_));
+  // After a swap to a stabilizer with other signals, its columns read NaN.
+  auto stabilizer_part = row.subspan(kEngineColumnCount + device_signal_count_, stabilizer_signal_count_);
+  if (stabilizer_->signal_names().size() == stabilizer_signal_count_) {
+    stabilizer_->read_signals(stabilizer_part);
+  } else {
+    std::fill(stabilizer_part.begin(), stabilizer_part.end(), std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+}  // namespace haptic

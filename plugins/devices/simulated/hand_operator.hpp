@@ -1,0 +1,68 @@
+#pragma once
+// A human hand as a mass-spring-damper tracking a scripted reference x_r(t):
+//   m_h x_h'' = k_h (x_r - x_h) + b_h (v_r - v_h) - F_grip + F_tremor + F_noise
+// held on the handle either rigidly (the hand's mass moves with the handle,
+// F on handle = k_h (x_r - x) + b_h (v_r - v) + disturbances) or through a
+// grip (F_grip = k_g (x_h - x) + b_g (v_h - v) on the handle). Parameters
+// and their sources: docs/operators.md.
+#include <cstdint>
+
+#include "axis_dynamics.hpp"
+#include "gaussian_noise.hpp"
+#include "hand_script.hpp"
+#include "operator_model.hpp"
+
+namespace haptic::plugins::simulated {
+
+struct HandParams {
+  bool rigid = false;
+  double mass_kg = 0.3;
+  double damping_N_s_per_m = 2.0;
+  double stiffness_N_per_m = 300.0;
+  double grip_stiffness_N_per_m = 300.0;
+  double grip_damping_N_s_per_m = 0.3;
+  Eigen::Vector3d start_m = Eigen::Vector3d::Zero();  // reference start point
+  double tremor_amplitude_N = 0.0;
+  double tremor_frequency_Hz = 10.0;
+  double noise_N = 0.0;              // rms of the band-limited force noise, per axis
+  double noise_bandwidth_Hz = 20.0;  // first-order cutoff of that noise
+};
+
+class HandOperator final : public OperatorModel {
+ public:
+  HandOperator(const HandParams& params, HandScript script, const Eigen::Vector3d& handle_start_m,
+               std::uint64_t seed);
+
+  OperatorCoupling coupling() const noexcept override;
+  void begin_sample(double t_s, double dt_s, const Eigen::Vector3d& x_m,
+                    const Eigen::Vector3d& v_m_per_s) noexcept override;
+  Eigen::Vector3d held_force(double t_s, double h_s, const Eigen::Vector3d& x_m,
+                             const Eigen::Vector3d& v_m_per_s) noexcept override;
+  void step(double t_s, double h_s, const Eigen::Vector3d& x_m,
+            const Eigen::Vector3d& v_m_per_s) noexcept override;
+  void reset(std::uint64_t seed) noexcept override;
+
+  const std::vector<std::string>& signal_names() const override;
+  void read_signals(std::span<double> out) const noexcept override;
+
+  const HandParams& params() const noexcept { return p_; }
+  const HandScript& script() const noexcept { return script_; }
+  const Eigen::Vector3d& reference() const noexcept { return x_ref_; }
+  // The hand body (the handle itself when rigid).
+  const Eigen::Vector3d& hand_position() const noexcept { return x_hand_; }
+
+ private:
+  HandParams p_;
+  HandScript script_;
+  AxisDynamics hand_axis_;  // the hand body in grip mode: m_h with b_h + b_g
+  Eigen::Vector3d handle_start_;
+  GaussianNoise rng_;
+  Eigen::Vector3d tremor_phase_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d noise_state_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // tremor + noise, held over a sample
+  Eigen::Vector3d x_ref_ = Eigen::Vector3d::Zero(), v_ref_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x_hand_ = Eigen::Vector3d::Zero(), v_hand_ = Eigen::Vector3d::Zero();
+  std::vector<std::string> names_;
+};
+
+}  // namespace haptic::plugins::simulated

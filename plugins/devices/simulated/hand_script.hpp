@@ -1,0 +1,63 @@
+#pragma once
+// The scripted reference a hand operator tracks: a list of segments run one
+// after the other (docs/operators.md). Each segment starts where the previous
+// one ended. Time-based segments end after their duration; a press to a
+// force ends when the hand feels that force on the handle. After the last
+// segment the reference holds still.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace haptic::plugins::simulated {
+
+struct ScriptSegment {
+  enum class Kind { move, press_depth, press_force, hold, cycles, tap, drag };
+  Kind kind = Kind::hold;
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // unit
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();       // move: relative displacement
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();       // move: absolute end point
+  bool absolute = false;                                  // move: use target
+  double speed_m_per_s = 0.0;
+  double depth_m = 0.0;         // press_depth, tap; press_force: the most it goes
+  double duration_s = 0.0;      // hold, cycles, tap
+  double amplitude_m = 0.0;     // cycles
+  double frequency_Hz = 0.0;    // cycles
+  double force_N = 0.0;         // press_force
+  std::size_t path_begin = 0, path_end = 0;  // drag: points in HandScript's path list
+};
+
+class HandScript {
+ public:
+  HandScript() = default;
+  // Drag points are offsets from the drag segment's start point.
+  HandScript(std::vector<ScriptSegment> segments, std::vector<Eigen::Vector3d> path_points);
+
+  void reset(const Eigen::Vector3d& start_m) noexcept;
+  // The reference at t_s (non-decreasing from call to call).
+  void evaluate(double t_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) noexcept;
+  // The force the hand feels it applies on the handle (N, world): ends a
+  // press-to-force segment once its component along the press reaches the target.
+  void sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noexcept;
+
+  std::size_t segment() const noexcept { return index_; }
+  bool finished() const noexcept { return index_ >= segments_.size(); }
+  const std::vector<ScriptSegment>& segments() const noexcept { return segments_; }
+
+ private:
+  void begin_segment() noexcept;  // prepares segments_[index_] starting at start_, t0_
+  void local(double tau_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) const noexcept;
+  void advance_to(double t_s) noexcept;
+
+  std::vector<ScriptSegment> segments_;
+  std::vector<Eigen::Vector3d> path_;
+  std::vector<double> path_length_;  // cumulative length at each point of path_, per drag
+  std::size_t index_ = 0;
+  double t0_ = 0.0;         // start time of the current segment
+  double duration_ = 0.0;   // of the current segment
+  Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d delta_ = Eigen::Vector3d::Zero();  // move/press: end - start
+  mutable std::size_t drag_piece_ = 0;               // cache for monotonic drag lookups
+};
+
+}  // namespace haptic::plugins::simulated

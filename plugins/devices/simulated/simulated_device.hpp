@@ -1,0 +1,107 @@
+#pragma once
+// A simulated impedance-type haptic device. Per actuated axis
+//   (m + m_op) x'' + (b_m + b_op) x' + f_c sgn(x') = F_op + sat(u(t - delay))
+// with the commanded force held over each sample (zero-order hold), solved
+// exactly in `substeps` pieces per sample (the operator's force is held over
+// each piece), Coulomb stick/slip friction, encoder quantization of the
+// measured position, a backward-difference velocity estimate, peak
+// saturation and a thermal continuous-force limit. Axes beyond `dof` are
+// locked. Deterministic: no state outside the object, randomness only in the
+// operator, from the seed.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "axis_dynamics.hpp"
+#include "force_delay_line.hpp"
+#include "haptic/device.hpp"
+#include "operator_model.hpp"
+#include "position_sensor.hpp"
+#include "thermal_limiter.hpp"
+
+namespace haptic::plugins::simulated {
+
+struct SimulatedDeviceParams {
+  DeviceInfo info;  // mass, damping and friction must be numbers
+  Eigen::Vector3d initial_position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d initial_velocity_m_per_s = Eigen::Vector3d::Zero();
+  int substeps = 10;                       // exact pieces per sample
+  double thermal_time_constant_s = 10.0;   // continuous-force model
+  double velocity_cutoff_Hz = 0.0;         // velocity estimate low-pass (0 = raw difference)
+};
+
+// Cumulative energies since the start (or reset), J. Balance:
+// kinetic - kinetic(0) = actuator + operator - damping - friction.
+struct DeviceEnergy {
+  double actuator_J = 0.0;  // work of the applied (saturated) actuator force on the handle
+  double operator_J = 0.0;  // work of the operator on the handle (incl. its coupled damping)
+  double damping_J = 0.0;   // dissipated by the device's own damping b_m
+  double friction_J = 0.0;  // dissipated by Coulomb friction
+  double kinetic_J = 0.0;   // now: handle (plus rigidly held hand) kinetic energy
+};
+
+class SimulatedDevice final : public Device {
+ public:
+  SimulatedDevice(const SimulatedDeviceParams& params, std::unique_ptr<OperatorModel> op,
+                  std::uint64_t seed);
+
+  const DeviceInfo& info() const override { return params_.info; }
+  void open() override { open_ = true; }
+  void enable_forces() override { forces_ = true; }
+  void disable_forces() noexcept override { forces_ = false; }
+  void close() noexcept override {
+    forces_ = false;
+    open_ = false;
+  }
+  bool read(DeviceState& out) noexcept override;
+  bool write(const Eigen::Vector3d& force_N) noexcept override;
+  std::string last_error() const override { return error_; }
+  bool is_simulated() const override { return true; }
+  void advance(double dt_s) noexcept override;
+  void reset(std::uint64_t seed) override;
+
+  const std::vector<std::string>& signal_names() const override { return names_; }
+  void read_signals(std::span<double> out) const noexcept override;
+
+  // For tests and tools.
+  const Eigen::Vector3d& true_position() const noexcept { return x_; }
+  const Eigen::Vector3d& true_velocity() const noexcept { return v_; }
+  const Eigen::Vector3d& applied_force() const noexcept { return applied_; }
+  // Mean operator force over the last sample (impulse / dt), N.
+  const Eigen::Vector3d& operator_force() const noexcept { return operator_force_; }
+  const DeviceEnergy& energy() const noexcept { return energy_; }
+  double time() const noexcept { return t_; }
+  const SimulatedDeviceParams& params() const noexcept { return params_; }
+  const ThermalLimiter& thermal() const noexcept { return thermal_; }
+  OperatorModel* operator_model() noexcept { return op_.get(); }
+
+ private:
+  void advance_dynamic(double dt_s) noexcept;
+  void advance_prescribed(double dt_s) noexcept;
+  double kinetic() const noexcept;
+
+  SimulatedDeviceParams params_;
+  std::unique_ptr<OperatorModel> op_;
+  OperatorCoupling coupling_;
+  std::array<AxisDynamics, 3> axes_;
+  int dof_ = 3;
+  ForceDelayLine delay_;
+  ThermalLimiter thermal_;
+  PositionSensor sensor_;
+
+  Eigen::Vector3d x_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d applied_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator_force_ = Eigen::Vector3d::Zero();
+  DeviceEnergy energy_;
+  double t_ = 0.0;
+  bool open_ = false, forces_ = false;
+  const char* error_ = "";
+  std::vector<std::string> names_;
+  std::size_t own_signals_ = 0;
+};
+
+}  // namespace haptic::plugins::simulated

@@ -1,0 +1,77 @@
+#include "simulated_plugin.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "haptic/device_profile.hpp"
+#include "haptic/errors.hpp"
+#include "operator_factory.hpp"
+
+namespace haptic::plugins::simulated {
+namespace {
+
+using haptic::ConfigKey;
+using haptic::ConfigType;
+
+constexpr std::array kKeys{
+    ConfigKey{"initial_position", ConfigType::vector3, "m", "[0, 0, 0]", "true handle position at t = 0"},
+    ConfigKey{"initial_velocity", ConfigType::vector3, "m/s", "[0, 0, 0]", "true handle velocity at t = 0"},
+    ConfigKey{"substeps", ConfigType::integer, "", "10",
+              "exact integration pieces per sample (the operator force is held over each)", 1, 10000},
+    ConfigKey{"thermal_time_constant", ConfigType::quantity, "s", "10 s",
+              "continuous-force model: low-pass time constant of |F|^2 (docs/operators.md)", 1e-3, 1e6},
+    ConfigKey{"velocity_filter", ConfigType::quantity, "Hz", "0 Hz",
+              "first-order cutoff of the velocity estimate (0 = raw backward difference)", 0.0, 1e6},
+};
+
+std::unique_ptr<haptic::Device> create(const haptic::PluginContext& context) {
+  return make_simulated_device(context);
+}
+
+}  // namespace
+
+std::span<const ConfigKey> plugin_keys() { return kKeys; }
+
+std::unique_ptr<SimulatedDevice> make_simulated_device(const haptic::PluginContext& context) {
+  if (context.config == nullptr) throw haptic::DeviceError("simulated device: no configuration");
+  const haptic::Config& c = *context.config;
+  SimulatedDeviceParams p;
+  p.info = haptic::device_info_from_config(c);
+  const auto need = [&](const char* key, double v) {
+    if (std::isnan(v))
+      throw haptic::SceneError(c.where() + "." + key +
+                               ": the simulated device needs a number here (its physics uses it); "
+                               "give one or name a profile that does");
+  };
+  need("mass", p.info.mass_kg);
+  need("damping", p.info.damping_N_s_per_m);
+  need("friction", p.info.friction_N);
+  p.initial_position_m = c.vector("initial_position");
+  p.initial_velocity_m_per_s = c.vector("initial_velocity");
+  p.substeps = static_cast<int>(c.integer("substeps"));
+  p.thermal_time_constant_s = c.number("thermal_time_constant");
+  p.velocity_cutoff_Hz = c.number("velocity_filter");
+  const std::string where = context.operator_where.empty() ? "operator" : context.operator_where;
+  auto op = make_operator(context.operator_spec, where, p.initial_position_m, context.seed);
+  return std::make_unique<SimulatedDevice>(p, std::move(op), context.seed);
+}
+
+const haptic::PluginDescriptor* descriptor() {
+  static const haptic::PluginDescriptor d{
+      haptic::kPluginAbiVersion,
+      haptic::PluginKind::device,
+      "simulated",
+      "0.1.0",
+      "simulated impedance device: exact mass-damper, stick/slip friction, ZOH, delay, encoder, "
+      "saturation, thermal limit; operators",
+      kKeys.data(),
+      kKeys.size(),
+      &create,
+      nullptr,
+      nullptr};
+  return &d;
+}
+
+}  // namespace haptic::plugins::simulated
+
+HAPTIC_EXPORT_PLUGIN(haptic::plugins::simulated::descriptor)

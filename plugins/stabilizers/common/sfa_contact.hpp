@@ -1,0 +1,93 @@
+#pragma once
+// SFA on one contact, 1-D along its normal: the seed's equations (3)-(5)
+// and, when SfaParameters::extended, the extension of §VI with eq. (7).
+//
+//   f(n) = k_v*e(n) + dO     for e(n) >= 0, else 0                    (3)
+//   dO  <- dO + alpha  if k_d <= k_de,  dO - alpha  otherwise          (4)
+//   alpha = (e(n) - e(n-1)) * (k_p - k_v)                              (5)
+//
+// Interpretation choices (docs/stabilizers.md gives the reasons):
+// - A pressing path starts where PathDetector flips to pressing (direction of
+//   the last non-zero change of e, with hysteresis), not with the seed's
+//   two-sample test, which quantization defeats.
+// - k_d = f/e at the deepest sample of each pressing path, e measured from the
+//   original boundary (seed §III, f1/(x0 - x2)); sampled when the path ends,
+//   used at the start of the next one. Unknown until the first path ends, so
+//   the first pressing path from free space gets no offset update.
+// - first_sample: eq. (4) applied once, at the sample where the path start is
+//   detected, with alpha from that sample's change of e. every_sample: the
+//   path start adds (e(n) - e_min)*(k_p - k_v) (from the path's shallowest
+//   point), then every sample of the path adds (e(n) - e(n-1))*(k_p - k_v)
+//   with the sign chosen at the start.
+// - The offset is kept in [0, max_offset]; when k_de <= k_v the wall is the
+//   plain spring k_de and the offset stays 0 (SFA has nothing to add).
+// - Extended: during the first pressing path f = k_de*e. When it ends the
+//   offset is set to f_i - k_v*e_i (force and penetration at the deepest
+//   sample), so the releasing line passes through the last pressing point
+//   and the force does not jump at the switch; k_d of that path is k_de.
+//   Outside the original boundary (e < 0) the force follows
+//   max(0, k_v*e + dO), reaching zero at the shifted boundary
+//   e~ = (k_v*e_i - f_i)/k_v of eq. (7), where the contact ends.
+// - Plain SFA: f = 0 for e < 0 (eq. 3), so the force drops by dO on leaving
+//   (the jerk the seed's §VI removes).
+#include <limits>
+
+#include "common/path_detector.hpp"
+#include "common/sfa_parameters.hpp"
+
+namespace haptic::plugins::stabilizers {
+
+enum class SfaPhase : int { free = 0, first_press = 1, pressing = 2, releasing = 3 };
+
+class SfaContact {
+ public:
+  // First sample of a contact from free space; returns the normal force, N.
+  double begin(const SfaParameters& p, double e_m, double k_de_N_per_m) noexcept;
+  // Every later sample of the same contact; returns the normal force, N.
+  double step(const SfaParameters& p, double e_m, double k_de_N_per_m) noexcept;
+
+  // Extended SFA: outside the boundary with the force at zero, the contact
+  // is over (the HIP passed the shifted boundary).
+  bool finished() const noexcept { return finished_; }
+
+  double force_N() const noexcept { return force_; }
+  double offset_N() const noexcept { return offset_; }
+  // NaN until the first pressing path has ended.
+  double displayed_stiffness_N_per_m() const noexcept {
+    return kd_known_ ? kd_ : std::numeric_limits<double>::quiet_NaN();
+  }
+  // Outward shift of the zero-force point of the releasing line, dO/k_v, m.
+  double boundary_shift_m(const SfaParameters& p) const noexcept;
+  // e~ of eq. (7) at the end of the last pressing path, (k_v*e_i - f_i)/k_v, m.
+  double shifted_boundary_m() const noexcept { return shifted_boundary_; }
+  SfaPhase phase() const noexcept { return phase_; }
+  int pressing_paths() const noexcept { return paths_; }
+  int offset_updates() const noexcept { return updates_; }
+  // Signed offset change made at the last path start, N.
+  double last_alpha_N() const noexcept { return last_alpha_; }
+  // Penetration and force at the deepest sample of the current/last path.
+  double peak_penetration_m() const noexcept { return peak_e_; }
+  double peak_force_N() const noexcept { return peak_f_; }
+
+ private:
+  double render(const SfaParameters& p, double e_m, double k_de) noexcept;
+  void add_offset(const SfaParameters& p, double delta_N) noexcept;
+
+  PathDetector detector_;
+  SfaPhase phase_ = SfaPhase::free;
+  double e_prev_ = 0.0;
+  double offset_ = 0.0;
+  double kd_ = 0.0;
+  bool kd_known_ = false;
+  int sign_ = 0;  // +1/-1 decided at the path start, 0 = no update on this path
+  double peak_e_ = 0.0;
+  double peak_f_ = 0.0;
+  double shifted_boundary_ = 0.0;
+  double force_ = 0.0;
+  double last_alpha_ = 0.0;
+  int paths_ = 0;
+  int updates_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace haptic::plugins::stabilizers

@@ -1,0 +1,63 @@
+#pragma once
+// SFA (and extended SFA) over all contacts: one SfaContact per contact,
+// keyed by the contact's object index, each along its own normal; the
+// forces add up. Shared by the sfa and extended_sfa plugins, which differ
+// only in SfaParameters::extended and their keys.
+//
+// 3-D: the seed's cylinder (§VII, Fig. 11) renders decoupled x and z axes,
+// each with its own SFA. Here the 1-D law runs along the contact normal,
+// which is the physically meaningful axis of a contact; on a plane whose
+// normal is a coordinate axis both readings coincide; on the cylinder the
+// normal turns with the contact point, and the displayed stiffness is
+// measured along it rather than per axis.
+//
+// A contact's state (offset, paths, k_d) lives while the collision backend
+// reports that object, and (extended SFA) while the HIP is between the
+// original and the shifted boundary; then it is dropped, so the next contact
+// starts from free space with no offset (a kept offset would push with dO at
+// the first touch: a force step, and energy the hand did not put in).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "common/contact_slots.hpp"
+#include "common/sfa_contact.hpp"
+#include "common/sfa_parameters.hpp"
+#include "haptic/stabilizer.hpp"
+
+namespace haptic::plugins::stabilizers {
+
+class SfaStabilizer final : public Stabilizer {
+ public:
+  explicit SfaStabilizer(const SfaParameters& parameters);
+
+  Eigen::Vector3d compute(const TickInput& in) noexcept override;
+  void reset() override;
+  const std::vector<std::string>& signal_names() const override;
+  void read_signals(std::span<double> out) const noexcept override;
+
+  const SfaParameters& parameters() const { return p_; }
+  // The state of the contact with `object`, or nullptr.
+  const SfaContact* contact(int object) const noexcept;
+
+ private:
+  struct State {
+    SfaContact sfa;
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitY();
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    double k_de = 0.0;
+  };
+  enum Signal {
+    kPenetration, kForce, kOffset, kDisplayed, kDesired, kShift, kShiftedBoundary, kPhase,
+    kPaths, kUpdates, kAlpha, kContacts, kSignalCount
+  };
+  void remember(const State& s, double e_m, double f_N) noexcept;
+
+  SfaParameters p_;
+  ContactSlots<State> slots_;
+  std::vector<std::string> names_;
+  std::array<double, kSignalCount> values_{};
+  double best_force_ = -1.0;
+};
+
+}  // namespace haptic::plugins::stabilizers

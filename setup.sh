@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a running scene: installs the
+# packages the build needs, configures, builds (2 jobs) and runs the
+# flat-wall scene on the simulated device. Run as root (or with sudo).
+set -euo pipefail
+cd "$(dirname "$0")"
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  cmake make g++ pkg-config ccache \
+  libbullet-dev libeigen3-dev libboost-dev libboost-filesystem-dev \
+  nlohmann-json3-dev catch2 libcli11-dev libtinyobjloader-dev gnuplot-nox
+launcher=""; command -v ccache >/dev/null && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release $launcher
+cmake --build build -j2
+build/bin/haptic run scenes/flat_wall.json --fast

@@ -1,0 +1,33 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(haptic_test_main OBJECT support/catch_main.cpp)
+target_link_libraries(haptic_test_main PUBLIC Catch2::Catch2)
+add_library(haptic_test_support STATIC support/alloc_counter.cpp support/test_paths.cpp)
+target_include_directories(haptic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(haptic_test_support PUBLIC haptic::engine Catch2::Catch2)
+target_compile_definitions(haptic_test_support PUBLIC
+  HAPTIC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HAPTIC_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  HAPTIC_TEST_PLUGIN_DIR="${HAPTIC_PLUGIN_OUTPUT_DIR}")
+
+# haptic_add_test(NAME <name> SOURCES ... [LIBRARIES ...] [DEPENDS targets...])
+# One Catch2 binary per concept; every TEST_CASE becomes a CTest test.
+function(haptic_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBRARIES;DEPENDS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES} $<TARGET_OBJECTS:haptic_test_main>)
+  target_link_libraries(${T_NAME} PRIVATE haptic_test_support Catch2::Catch2 ${T_LIBRARIES})
+  set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  # Tests load real plugin files: build them first.
+  get_property(_plugins GLOBAL PROPERTY HAPTIC_PLUGIN_TARGETS)
+  if(_plugins)
+    add_dependencies(${T_NAME} ${_plugins})
+  endif()
+  if(T_DEPENDS)
+    add_dependencies(${T_NAME} ${T_DEPENDS})
+  endif()
+  catch_discover_tests(${T_NAME} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+    PROPERTIES ENVIRONMENT "HAPTIC_PLUGIN_PATH=")
+endfunction()
+
+haptic_add_subdirectories()

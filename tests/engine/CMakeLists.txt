@@ -1,0 +1,2 @@
+# Each subfolder with a CMakeLists.txt is one concept's tests.
+haptic_add_subdirectories()

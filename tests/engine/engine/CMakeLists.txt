@@ -1,0 +1,2 @@
+haptic_add_test(NAME test_engine SOURCES test_engine.cpp)
+haptic_add_test(NAME test_flat_wall_end_to_end SOURCES test_flat_wall_end_to_end.cpp)

@@ -1,0 +1,48 @@
+// scenes/flat_wall.json end to end through the real plugins (simulated
+// device, bullet collision, none stabilizer): inside the wall the logged
+// force is the stiffness times the quantized penetration, and the constant
+// push settles where the spring balances it.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "haptic/engine.hpp"
+#include "haptic/recorder.hpp"
+#include "haptic/servo_loop.hpp"
+#include "test_paths.hpp"
+
+TEST_CASE("the flat-wall scene logs K times the quantized penetration", "[end_to_end]") {
+  const haptic::Scene scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"));
+  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  const double K = scene.objects.at(0).material.stiffness_N_per_m;
+  const double q = engine->device().info().encoder_resolution_m;
+  REQUIRE(K == Approx(800.0));
+  REQUIRE(q == Approx(3e-5));
+
+  haptic::Recorder recorder(engine->record_columns(), 4000);
+  haptic::RunOptions options;
+  options.duration_s = scene.duration_s;
+  options.recorder = &recorder;
+  const haptic::RunReport report = haptic::run(*engine, options);
+  REQUIRE(report.stop_reason.empty());
+  REQUIRE(recorder.rows() == 2000);
+
+  const auto y = recorder.series("y_m");
+  const auto fy = recorder.series("fy_N");
+  const auto contact = recorder.series("contact");
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < recorder.rows(); ++i) {
+    // Measured positions sit on the encoder grid.
+    REQUIRE(std::abs(y[i] / q - std::round(y[i] / q)) < 1e-6);
+    if (contact[i] > 0) {
+      ++inside;
+      REQUIRE(fy[i] == Approx(K * -y[i]).margin(1e-9));
+    } else {
+      REQUIRE(fy[i] == 0.0);
+    }
+  }
+  CHECK(inside > 1000);
+  // 1 N on 800 N/m: 1.25 mm deep, within one encoder count.
+  CHECK(-y.back() == Approx(1.25e-3).margin(q));
+  CHECK(fy.back() == Approx(1.0).margin(K * q));
+}

@@ -1,0 +1,1 @@
+haptic_add_test(NAME test_scene_loader SOURCES test_scene_loader.cpp)

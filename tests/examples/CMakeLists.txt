@@ -1,0 +1,13 @@
+# examples/embed builds against an installed tree and runs a scene.
+# (Not under the sanitizers: the installed libraries would need the example
+# to be instrumented too.)
+if(NOT HAPTIC_SANITIZE)
+  add_test(NAME examples.embed_against_installed_package
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/embed_check
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_check.cmake)
+  set_tests_properties(examples.embed_against_installed_package PROPERTIES
+    TIMEOUT 300 ENVIRONMENT "HAPTIC_PLUGIN_PATH=")
+endif()

@@ -1,0 +1,273 @@
+// Plugin "sfa" against seed eqs. (3)-(5) on scripted, quantized
+// penetration sequences. The test keeps its own bookkeeping of pressing
+// paths (sign of the last non-zero change of e) and of k_d, and predicts
+// every offset change from the equations.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "alloc_counter.hpp"
+#include "common/sfa_config.hpp"
+#include "common/sfa_stabilizer.hpp"
+#include "haptic/errors.hpp"
+#include "../scripted_wall.hpp"
+
+using namespace haptic;
+using namespace haptic::plugins::stabilizers;
+using haptic::test::ScriptedWall;
+
+namespace {
+
+Config sfa_config(const nlohmann::json& section) {
+  return validate_config(section, sfa_keys().data(), sfa_keys().size(), "test.json: stabilizer", "sfa");
+}
+
+SfaParameters parameters(const nlohmann::json& section, const DeviceInfo& dev) {
+  const Config c = sfa_config(section);
+  PluginContext ctx;
+  ctx.config = &c;
+  ctx.device = &dev;
+  return sfa_parameters(ctx, false);
+}
+
+// A slow in-contact oscillation: 2 mm +- 0.5 mm at 2 Hz (6 mm/s peak, so
+// most samples repeat the last encoder count), quantized to 0.03 mm.
+double wobble(int n, double q) {
+  const double t = n * 1e-3;
+  return test::quantize(2e-3 + 0.5e-3 * std::sin(2 * M_PI * 2.0 * t), q);
+}
+
+// Oracle for eqs. (4)-(5): tracks paths from the sign of the last non-zero
+// change of e and predicts the offset.
+struct Oracle {
+  double kp, kv, kde, max_offset;
+  bool every_sample = false;
+  int dir = +1;  // the contact starts on a pressing path
+  double e_prev = 0, e_min = 0, peak_e = -1, peak_f = 0, kd = NAN, offset = 0;
+  int sign = 0;
+  bool first = true;
+
+  // Returns whether this sample starts a pressing path.
+  bool step(double e) {
+    bool start = false;
+    if (first) {
+      first = false;
+      e_prev = e;
+      return false;
+    }
+    const double de = e - e_prev;
+    if (de < 0 && dir > 0) {  // path end: sample k_d at the deepest point
+      dir = -1;
+      kd = peak_f / peak_e;
+      sign = 0;
+      e_min = e;
+    } else if (de > 0 && dir < 0) {
+      dir = +1;
+      start = true;
+      peak_e = -1;
+      if (!std::isnan(kd)) {
+        sign = kd <= kde ? 1 : -1;
+        const double rise = every_sample ? e - e_min : de;
+        offset = std::clamp(offset + sign * rise * (kp - kv), 0.0, max_offset);
+      }
+    } else if (dir > 0 && every_sample && sign != 0) {
+      offset = std::clamp(offset + sign * de * (kp - kv), 0.0, max_offset);
+    }
+    if (dir < 0) e_min = std::min(e_min, e);
+    e_prev = e;
+    return start;
+  }
+  void record(double e, double f) {
+    if (dir > 0 && e > peak_e) {
+      peak_e = e;
+      peak_f = f;
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("sfa defaults derive from the device: k_p = 2 b_m/T, k_v = 0.8 k_p", "[sfa]") {
+  DeviceInfo dev = test::phantom_like();
+  SfaParameters p = parameters(nlohmann::json::object(), dev);
+  CHECK(p.kp_N_per_m == Approx(1000.0));
+  CHECK(p.kv_N_per_m == Approx(800.0));
+  CHECK(p.path_hysteresis_m == Approx(0.03e-3));
+  CHECK(p.max_offset_N == Approx(8.5));
+  CHECK(p.offset_update == OffsetUpdate::first_sample);
+
+  dev.damping_N_s_per_m = 2.0;  // another device: 2 kHz, b_m = 2, one sample of delay
+  dev.rate_hz = 2000.0;
+  dev.delay_samples = 1;
+  p = parameters(nlohmann::json::object(), dev);
+  CHECK(p.kp_N_per_m == Approx(2.0 * 2.0 / (0.5e-3 * 3.0)));
+  CHECK(p.kv_N_per_m == Approx(0.8 * p.kp_N_per_m));
+
+  p = parameters({{"kp", "2 N/mm"}, {"kv", "1.5 N/mm"}, {"offset_update", "every_sample"},
+                  {"path_hysteresis", "0.06 mm"}, {"max_offset", "3 N"}},
+                 dev);
+  CHECK(p.kp_N_per_m == Approx(2000.0));
+  CHECK(p.kv_N_per_m == Approx(1500.0));
+  CHECK(p.offset_update == OffsetUpdate::every_sample);
+  CHECK(p.path_hysteresis_m == Approx(0.06e-3));
+  CHECK(p.max_offset_N == Approx(3.0));
+}
+
+TEST_CASE("sfa refuses what it cannot derive or render", "[sfa]") {
+  DeviceInfo dev = test::phantom_like();
+  dev.damping_N_s_per_m = NAN;
+  CHECK_THROWS_WITH(parameters(nlohmann::json::object(), dev),
+                    Catch::Contains("test.json: stabilizer.kp") && Catch::Contains("damping"));
+  // With k_p given, nothing needs b_m.
+  CHECK(parameters({{"kp", "1 N/mm"}}, dev).kv_N_per_m == Approx(800.0));
+  dev = test::phantom_like();
+  CHECK_THROWS_WITH(parameters({{"kv", "1.2 N/mm"}}, dev),
+                    Catch::Contains("stabilizer.kv") && Catch::Contains("below kp"));
+  CHECK_THROWS_WITH(parameters({{"offset_update", "sometimes"}}, dev),
+                    Catch::Contains("offset_update") && Catch::Contains("every_sample"));
+  CHECK_THROWS_WITH(parameters({{"kv", "0.8 N"}}, dev), Catch::Contains("stabilizer.kv"));
+}
+
+TEST_CASE("sfa loads by name and is configured from a section with unit strings", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  auto s = test::load_stabilizer("sfa", {{"kv", "0.5 N/mm"}, {"kp", "1 N/mm"}}, dev);
+  ScriptedWall wall({10000.0, 0.0, 0.0});
+  // First pressing path from free space: k_v*e, no offset yet.
+  CHECK(s->compute(wall.tick(1e-3)).y() == Approx(0.5));
+  CHECK(s->compute(wall.tick(2e-3)).y() == Approx(1.0));
+  CHECK(test::signal(*s, "offset_N") == 0.0);
+  CHECK(test::signal(*s, "phase") == static_cast<double>(SfaPhase::pressing));
+}
+
+TEST_CASE("sfa's offset changes only at pressing-path starts, by exactly alpha", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const double q = dev.encoder_resolution_m;
+  const SfaParameters p = parameters(nlohmann::json::object(), dev);
+  SfaStabilizer s(p);
+  const double kde = 10000.0;
+  ScriptedWall wall({kde, 0.0, 0.0});
+  Oracle o{p.kp_N_per_m, p.kv_N_per_m, kde, p.max_offset_N};
+  int starts = 0, updates = 0;
+  double previous_offset = 0.0;
+  for (int n = 0; n < 3000; ++n) {
+    const double e = wobble(n, q);
+    const bool start = o.step(e);
+    const double f = s.compute(wall.tick(e)).y();
+    o.record(e, f);
+    const double offset = test::signal(s, "offset_N");
+    INFO("n = " << n << ", e = " << e);
+    CHECK(offset == Approx(o.offset).margin(1e-12));
+    CHECK(f == Approx(p.kv_N_per_m * e + offset).margin(1e-12));  // eq. (3)
+    if (offset != previous_offset) {
+      CHECK(start);
+      ++updates;
+      // alpha of eq. (5): one encoder count times (k_p - k_v) here.
+      CHECK(std::abs(offset - previous_offset) == Approx(q * (p.kp_N_per_m - p.kv_N_per_m)));
+    }
+    starts += start ? 1 : 0;
+    previous_offset = offset;
+  }
+  // 6 cycles: 5 path starts after the first; k_d stays below 10 N/mm so each
+  // start adds +alpha = 0.006 N.
+  CHECK(starts == 5);
+  CHECK(updates == 5);
+  CHECK(previous_offset == Approx(5 * q * 200.0));
+  CHECK(test::signal(s, "displayed_stiffness_N_per_m") < kde);
+}
+
+TEST_CASE("sfa every_sample gives the whole pressing path the slope k_p", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const double q = dev.encoder_resolution_m;
+  const SfaParameters p = parameters({{"offset_update", "every_sample"}}, dev);
+  SfaStabilizer s(p);
+  const double kde = 10000.0;
+  ScriptedWall wall({kde, 0.0, 0.0});
+  Oracle o{p.kp_N_per_m, p.kv_N_per_m, kde, p.max_offset_N, true};
+  double f_prev = 0, e_prev = 0;
+  int steep = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const double e = wobble(n, q);
+    o.step(e);
+    const double f = s.compute(wall.tick(e)).y();
+    o.record(e, f);
+    INFO("n = " << n);
+    CHECK(test::signal(s, "offset_N") == Approx(o.offset).margin(1e-12));
+    if (n > 600 && o.dir > 0 && o.sign > 0 && e > e_prev) {
+      CHECK((f - f_prev) / (e - e_prev) == Approx(p.kp_N_per_m));
+      ++steep;
+    }
+    f_prev = f;
+    e_prev = e;
+  }
+  CHECK(steep > 50);
+  // Each pressing path rises 1 mm: the offset gains 1 mm * 200 N/m = 0.2 N per path.
+  CHECK(test::signal(s, "offset_N") == Approx(5 * 0.2).margin(0.02));
+}
+
+TEST_CASE("sfa lowers the offset when k_d exceeds k_de", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const SfaParameters p = parameters({{"offset_update", "every_sample"}}, dev);
+  SfaStabilizer s(p);
+  ScriptedWall wall({900.0, 0.0, 0.0});  // k_de just above k_v: overshoots after two paths
+  Oracle o{p.kp_N_per_m, p.kv_N_per_m, 900.0, p.max_offset_N, true};
+  int lowered = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const double e = wobble(n, dev.encoder_resolution_m);
+    o.step(e);
+    o.record(e, s.compute(wall.tick(e)).y());
+    REQUIRE(test::signal(s, "offset_N") == Approx(o.offset).margin(1e-12));
+    lowered += test::signal(s, "alpha_N") < 0.0 && o.sign < 0 ? 1 : 0;
+  }
+  CHECK(lowered > 0);
+}
+
+TEST_CASE("sfa drops the offset with the contact and jumps to zero on leaving", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  SfaStabilizer s(parameters({{"offset_update", "every_sample"}}, dev));
+  ScriptedWall wall({10000.0, 0.0, 0.0});
+  for (int n = 0; n < 1000; ++n) s.compute(wall.tick(wobble(n, dev.encoder_resolution_m)));
+  const double offset = test::signal(s, "offset_N");
+  REQUIRE(offset > 0.1);
+  // Out in one step: eq. (3) gives 0 outside, a jump of the whole offset.
+  CHECK(s.compute(wall.tick(1e-3)).y() == Approx(800.0 * 1e-3 + offset));
+  CHECK(s.compute(wall.tick(-0.1e-3, Eigen::Vector3d::Zero(), true)).y() == 0.0);
+  CHECK(s.compute(wall.tick(-0.2e-3)).y() == 0.0);
+  CHECK(test::signal(s, "contacts") == 0.0);
+  // A new contact starts from free space: no offset.
+  CHECK(s.compute(wall.tick(0.3e-3)).y() == Approx(800.0 * 0.3e-3));
+}
+
+TEST_CASE("sfa keeps one state per object and renders normals independently", "[sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  SfaStabilizer s(parameters({{"offset_update", "every_sample"}}, dev));
+  DeviceState d;
+  Contact c[2];
+  c[0].object = 3; c[0].normal_world = {1, 0, 0}; c[0].material.stiffness_N_per_m = 5000;
+  c[1].object = 7; c[1].normal_world = {0, 0, 1}; c[1].material.stiffness_N_per_m = 5000;
+  TickInput in;
+  in.device = &d;
+  in.period_s = 1e-3;
+  in.contacts = c;
+  for (int n = 0; n < 1000; ++n) {
+    c[0].depth_m = wobble(n, 3e-5);
+    c[1].depth_m = 1e-3;  // held still: no paths, no offset
+    const Eigen::Vector3d f = s.compute(in);
+    CHECK(f.z() == Approx(0.8));
+    CHECK(f.y() == 0.0);
+  }
+  REQUIRE(s.contact(3) != nullptr);
+  REQUIRE(s.contact(7) != nullptr);
+  CHECK(s.contact(3)->offset_N() > 0.1);
+  CHECK(s.contact(7)->offset_N() == 0.0);
+  CHECK(s.contact(7)->pressing_paths() == 1);
+}
+
+TEST_CASE("sfa's compute does not allocate", "[sfa][alloc]") {
+  const DeviceInfo dev = test::phantom_like();
+  SfaStabilizer s(parameters(nlohmann::json::object(), dev));
+  ScriptedWall wall({10000.0, 0.0, 0.0});
+  s.compute(wall.tick(1e-4));
+  test::AllocationScope scope;
+  for (int n = 0; n < 2000; ++n) s.compute(wall.tick(n < 1900 ? wobble(n, 3e-5) : -1e-3));
+  CHECK(scope.allocations() == 0);
+}
