@@ -10,6 +10,7 @@ add_library(haptic_engine SHARED
   src/recorder.cpp
   src/engine.cpp
   src/servo_loop.cpp
+  src/servo_channel.cpp
 )
 add_library(haptic::engine ALIAS haptic_engine)
 set_target_properties(haptic_engine PROPERTIES OUTPUT_NAME haptic_engine EXPORT_NAME engine

@@ -86,14 +86,20 @@ void Engine::start() {
 
 void Engine::stop() noexcept {
   if (!started_ || stopped_) return;
-  device_->write(Eigen::Vector3d::Zero());
+  try {
+    device_->write(Eigen::Vector3d::Zero());
+  } catch (...) {
+  }
   device_->disable_forces();
   device_->close();
   stopped_ = true;
 }
 
 void Engine::fail(const char* component, const std::string& message) noexcept {
-  device_->write(Eigen::Vector3d::Zero());
+  try {
+    device_->write(Eigen::Vector3d::Zero());
+  } catch (...) {
+  }
   last_.applied_force_N.setZero();
   safety_.trip(component);
   try {
@@ -110,52 +116,76 @@ void Engine::emergency_stop(const char* reason) noexcept {
 
 bool Engine::tick(double period_s) noexcept {
   if (!started_ || stopped_) return false;
-  DeviceState state;
-  if (!device_->read(state)) {
-    fail("device", device_->last_error());
-    return false;
-  }
-  if (!state.position_m.allFinite() || !state.velocity_m_per_s.allFinite()) {
-    fail("device", "non-finite position or velocity (NaN or Inf) read from the device");
-    return false;
-  }
-  const std::size_t n = collision_->query(state.position_m, contacts_);
-  TickInput in;
-  in.period_s = period_s;
-  in.time_s = last_.time_s + period_s;
-  in.device = &state;
-  in.contacts = std::span<const Contact>(contacts_.data(), n);
-  in.previous_force_N = last_.applied_force_N;
+  // Plugins should not throw in the tick; one that does is stopped here with
+  // zero force and its exception named, instead of terminating the process.
+  const char* stage = "device";
+  try {
+    DeviceState state;
+    if (!device_->read(state)) {
+      fail("device", device_->last_error());
+      return false;
+    }
+    if (!state.position_m.allFinite() || !state.velocity_m_per_s.allFinite()) {
+      fail("device", "non-finite position or velocity (NaN or Inf) read from the device");
+      return false;
+    }
+    // A device whose time stamp stops advancing is stuck (a hung driver, a
+    // frozen USB link): its position can no longer be trusted.
+    if (state.time_s > last_.device.time_s || last_.device.time_s == 0.0) {
+      stuck_ticks_ = 0;
+    } else if (++stuck_ticks_ >= options_.stuck_ticks) {
+      fail("device", "stuck: its time stamp has not advanced for " + std::to_string(stuck_ticks_) + " ticks");
+      return false;
+    }
 
-  Eigen::Vector3d force = stabilizer_->compute(in);
-  if (blending_from_) {
-    // Cross-fade the old stabilizer out and the new one in (HAPI-style blended swap).
-    const Eigen::Vector3d old_force = blending_from_->compute(in);
-    blend_elapsed_s_ += period_s;
-    const double w = options_.swap_blend_s > 0 ? std::clamp(blend_elapsed_s_ / options_.swap_blend_s, 0.0, 1.0) : 1.0;
-    force = (1.0 - w) * old_force + w * force;
-    if (w >= 1.0) retired_ = std::move(blending_from_);
-  }
-  const Eigen::Vector3d applied = safety_.filter(force, period_s);
-  if (safety_.faulted()) {
-    fail("safety", safety_.fault_reason());
-    return false;
-  }
-  if (!device_->write(applied)) {
-    fail("device", device_->last_error());
-    return false;
-  }
+    stage = "collision";
+    const std::size_t n = collision_->query(state.position_m, contacts_);
+    TickInput in;
+    in.period_s = period_s;
+    in.time_s = last_.time_s + period_s;
+    in.device = &state;
+    in.contacts = std::span<const Contact>(contacts_.data(), n);
+    in.previous_force_N = last_.applied_force_N;
 
-  last_.time_s = in.time_s;
-  last_.device = state;
-  last_.proxy_m = collision_->proxy_position();
-  last_.commanded_force_N = force;
-  last_.applied_force_N = applied;
-  last_.contact_count = n;
-  double depth = 0.0;
-  for (std::size_t i = 0; i < n; ++i) depth = std::max(depth, contacts_[i].depth_m);
-  last_.penetration_m = depth;
-  return true;
+    stage = "stabilizer";
+    Eigen::Vector3d force = stabilizer_->compute(in);
+    if (blending_from_) {
+      // Cross-fade the old stabilizer out and the new one in (HAPI-style blended swap).
+      const Eigen::Vector3d old_force = blending_from_->compute(in);
+      blend_elapsed_s_ += period_s;
+      const double w = options_.swap_blend_s > 0
+                           ? std::clamp(blend_elapsed_s_ / options_.swap_blend_s, 0.0, 1.0)
+                           : 1.0;
+      force = (1.0 - w) * old_force + w * force;
+      if (w >= 1.0) retired_ = std::move(blending_from_);
+    }
+    const Eigen::Vector3d applied = safety_.filter(force, period_s);
+    if (safety_.faulted()) {
+      fail("safety", safety_.fault_reason());
+      return false;
+    }
+    stage = "device";
+    if (!device_->write(applied)) {
+      fail("device", device_->last_error());
+      return false;
+    }
+
+    last_.time_s = in.time_s;
+    last_.device = state;
+    last_.proxy_m = collision_->proxy_position();
+    last_.commanded_force_N = force;
+    last_.applied_force_N = applied;
+    last_.contact_count = n;
+    double depth = 0.0;
+    for (std::size_t i = 0; i < n; ++i) depth = std::max(depth, contacts_[i].depth_m);
+    last_.penetration_m = depth;
+    return true;
+  } catch (const std::exception& e) {
+    fail(stage, std::string("threw in the servo tick: ") + e.what());
+  } catch (...) {
+    fail(stage, "threw in the servo tick (not a std::exception)");
+  }
+  return false;
 }
 
 std::unique_ptr<Stabilizer> Engine::swap_stabilizer(std::unique_ptr<Stabilizer> next) noexcept {
@@ -178,6 +208,7 @@ void Engine::reset(std::uint64_t seed) {
   if (blending_from_) retired_ = std::move(blending_from_);
   safety_.reset();
   last_ = TickRecord{};
+  stuck_ticks_ = 0;
   fault_.clear();
 }
 

@@ -19,7 +19,7 @@ void SignalSource::read_signals(std::span<double>) const noexcept {}
 Device::~Device() = default;
 std::string Device::last_error() const { return {}; }
 bool Device::is_simulated() const { return false; }
-void Device::advance(double) noexcept {}
+void Device::advance(double) {}
 void Device::reset(std::uint64_t) {}
 bool Device::has_own_scheduler() const { return false; }
 void Device::start_scheduler(ServoCallback, void*) {

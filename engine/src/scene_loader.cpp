@@ -233,7 +233,9 @@ std::optional<fs::path> locate_profile(const std::string& name, const fs::path& 
     if (fs::is_regular_file(c, ec)) return c;
   std::vector<std::string> places;
   for (const auto& c : candidates) places.push_back(c.string());
-  message = "cannot find device profile \"" + name + "\" (looked for: " + join(places) + ")";
+  const bool by_name = name.find('/') == std::string::npos && !name.ends_with(".json");
+  message = "cannot find device profile \"" + name + "\" (looked for: " + join(places) +
+            (by_name ? "; $HAPTIC_DEVICE_PATH adds folders" : "") + ")";
   return std::nullopt;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,25 +16,23 @@
 namespace haptic {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 std::int64_t now_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+// Absolute sleep on the monotonic clock: the time spent in the tick does not
+// accumulate as drift, as it would with a relative sleep.
 void sleep_until_ns(std::int64_t t) {
   timespec ts{};
   ts.tv_sec = t / 1'000'000'000;
   ts.tv_nsec = t % 1'000'000'000;
-  // Absolute sleep on the monotonic clock: no drift from the time spent in
-  // the tick, unlike a relative sleep.
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
 }
 
-// Real-time niceties that help but are never required: warn and go on.
+// Real-time settings help but are never required: warn and go on.
 void prepare_realtime_thread() {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     std::fprintf(stderr, "haptic: warning: mlockall refused; page faults may delay ticks\n");
@@ -41,16 +40,16 @@ void prepare_realtime_thread() {
   param.sched_priority = 80;
   if (sched_setscheduler(0, SCHED_FIFO, &param) != 0)
     std::fprintf(stderr,
-                 "haptic: warning: SCHED_FIFO refused (run as root or grant CAP_SYS_NICE / "
-                 "rtprio); running at normal priority\n");
+                 "haptic: warning: SCHED_FIFO refused (needs root, CAP_SYS_NICE or an rtprio "
+                 "limit); running at normal priority\n");
 }
 
-void percentiles(std::vector<double>& errors_us, PeriodStats& out) {
+void fill_percentiles(std::vector<double>& errors_us, PeriodStats& out) {
   if (errors_us.empty()) return;
   std::sort(errors_us.begin(), errors_us.end());
   auto at = [&](double q) {
-    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(errors_us.size())) - 1);
-    return errors_us[std::min(i, errors_us.size() - 1)];
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(errors_us.size())));
+    return errors_us[std::min(rank == 0 ? 0 : rank - 1, errors_us.size() - 1)];
   };
   out.p50_us = at(0.50);
   out.p99_us = at(0.99);
@@ -58,50 +57,64 @@ void percentiles(std::vector<double>& errors_us, PeriodStats& out) {
   out.max_us = errors_us.back();
 }
 
-bool stop_requested(const RunOptions& o) {
-  return o.stop_requested && o.stop_requested->load(std::memory_order_relaxed);
-}
-
-struct LoopState {
-  Engine* engine;
-  const RunOptions* options;
-  std::vector<double>* row;
+// Everything one servo tick needs, shared by the three ways of driving it.
+struct Loop {
+  Engine& engine;
+  const RunOptions& options;
+  double nominal_s;
+  std::size_t max_ticks;
+  std::vector<double> row;
+  std::vector<double> errors_us;  // reserved: push_back never allocates in the loop
   std::size_t ticks = 0;
-  std::size_t max_ticks = 0;
-  double nominal_s = 0.0;
-  std::int64_t last_ns = 0;
-  std::vector<double>* errors_us = nullptr;
+  std::int64_t last_start_ns = 0;
+
+  bool stop_requested() const {
+    return (options.stop_requested && options.stop_requested->load(std::memory_order_relaxed)) ||
+           (options.channel && options.channel->stop_requested());
+  }
+
+  // Measures the period since the previous tick (nominal for the first).
+  double measure_period(std::int64_t start_ns) {
+    double period = nominal_s;
+    if (last_start_ns != 0) {
+      period = static_cast<double>(start_ns - last_start_ns) * 1e-9;
+      if (errors_us.size() < errors_us.capacity()) errors_us.push_back(std::abs(period - nominal_s) * 1e6);
+    }
+    last_start_ns = start_ns;
+    return period;
+  }
+
+  // One tick at a boundary: commands, tick, log, publish. False = stop.
+  bool step(double period_s) {
+    if (stop_requested()) {
+      engine.emergency_stop("stop requested (signal or application)");
+      return false;
+    }
+    if (options.channel) options.channel->apply(engine);
+    if (!engine.tick(period_s)) return false;
+    if (options.recorder) {
+      engine.record_row(row);
+      options.recorder->push(row);
+    }
+    if (options.channel) options.channel->publish(engine.last());
+    ++ticks;
+    return ticks < max_ticks;
+  }
+};
+
+struct SchedulerContext {
+  Loop* loop;
   std::atomic<bool> done{false};
 };
 
-void record(LoopState& s) {
-  if (s.options->recorder) {
-    s.engine->record_row(*s.row);
-    s.options->recorder->push(*s.row);
-  }
-}
-
-// One tick driven by the device's own scheduler.
+// Called by a device's own scheduler thread (OpenHaptics) once per period.
 bool scheduler_tick(void* user) noexcept {
-  auto& s = *static_cast<LoopState*>(user);
-  if (s.done.load(std::memory_order_relaxed)) return false;
-  if (stop_requested(*s.options)) {
-    s.engine->emergency_stop("stop requested (signal or application)");
-    s.done.store(true, std::memory_order_release);
-    return false;
-  }
-  const std::int64_t t = now_ns();
-  const double period = s.last_ns ? static_cast<double>(t - s.last_ns) * 1e-9 : s.nominal_s;
-  if (s.last_ns && s.errors_us->size() < s.errors_us->capacity())
-    s.errors_us->push_back(std::abs(period - s.nominal_s) * 1e6);
-  s.last_ns = t;
-  const bool ok = s.engine->tick(period);
-  if (ok) record(s);
-  if (!ok || ++s.ticks >= s.max_ticks) {
-    s.done.store(true, std::memory_order_release);
-    return false;
-  }
-  return true;
+  auto& c = *static_cast<SchedulerContext*>(user);
+  if (c.done.load(std::memory_order_relaxed)) return false;
+  Loop& loop = *c.loop;
+  const bool more = loop.step(loop.measure_period(now_ns()));
+  if (!more) c.done.store(true, std::memory_order_release);
+  return more;
 }
 
 }  // namespace
@@ -109,61 +122,44 @@ bool scheduler_tick(void* user) noexcept {
 RunReport run(Engine& engine, const RunOptions& options) {
   RunReport report;
   const double rate = engine.device().info().rate_hz;
-  const double nominal_s = 1.0 / rate;
-  const auto max_ticks = static_cast<std::size_t>(std::llround(options.duration_s * rate));
-  std::vector<double> row(engine.record_columns().size());
-  std::vector<double> errors_us;
-  errors_us.reserve(max_ticks);
-  const auto wall_start = Clock::now();
+  Loop loop{engine, options, 1.0 / rate,
+            static_cast<std::size_t>(std::llround(options.duration_s * rate)),
+            std::vector<double>(engine.record_columns().size()), {}};
+  loop.errors_us.reserve(loop.max_ticks + 1);
+  const auto wall_start = std::chrono::steady_clock::now();
+  Device& device = engine.device();
 
   engine.start();
-  Device& device = engine.device();
-  if (device.has_own_scheduler()) {
-    LoopState s{&engine, &options, &row};
-    s.max_ticks = max_ticks;
-    s.nominal_s = nominal_s;
-    s.errors_us = &errors_us;
-    device.start_scheduler(&scheduler_tick, &s);
-    while (!s.done.load(std::memory_order_acquire)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    device.stop_scheduler();
-    report.ticks = s.ticks;
-  } else if (!options.realtime) {
-    for (std::size_t i = 0; i < max_ticks; ++i) {
-      if (stop_requested(options)) {
-        engine.emergency_stop("stop requested (signal or application)");
+  if (loop.max_ticks == 0) {
+    // nothing to run
+  } else if (device.has_own_scheduler()) {
+    SchedulerContext context{&loop};
+    device.start_scheduler(&scheduler_tick, &context);
+    while (!context.done.load(std::memory_order_acquire)) {
+      if (loop.stop_requested()) {
+        context.done.store(true);
         break;
       }
-      if (!engine.tick(nominal_s)) break;
-      if (options.recorder) {
-        engine.record_row(row);
-        options.recorder->push(row);
-      }
-      device.advance(nominal_s);
-      ++report.ticks;
+      if (options.channel) options.channel->collect();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    device.stop_scheduler();
+    if (loop.stop_requested() && engine.running()) engine.emergency_stop("stop requested (signal or application)");
+  } else if (!options.realtime) {
+    // As fast as possible: the simulated device's clock is the only clock.
+    while (loop.step(loop.nominal_s)) device.advance(loop.nominal_s);
+    if (engine.running()) device.advance(loop.nominal_s);
   } else {
     prepare_realtime_thread();
     const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / rate));
     std::int64_t next = now_ns();
-    std::int64_t last = next - period_ns;
     std::size_t consecutive_overruns = 0;
-    for (std::size_t i = 0; i < max_ticks; ++i) {
+    for (;;) {
       sleep_until_ns(next);
-      if (stop_requested(options)) {
-        engine.emergency_stop("stop requested (signal or application)");
-        break;
-      }
-      const std::int64_t start = now_ns();
-      const double period = static_cast<double>(start - last) * 1e-9;
-      if (i > 0) errors_us.push_back(std::abs(period - nominal_s) * 1e6);
-      last = start;
-      if (!engine.tick(period)) break;
-      if (options.recorder) {
-        engine.record_row(row);
-        options.recorder->push(row);
-      }
-      device.advance(period);
-      ++report.ticks;
+      const double period = loop.measure_period(now_ns());
+      const bool more = loop.step(period);
+      if (engine.running()) device.advance(period);
+      if (!more) break;
       next += period_ns;
       const std::int64_t after = now_ns();
       if (after > next) {
@@ -181,12 +177,14 @@ RunReport run(Engine& engine, const RunOptions& options) {
       }
     }
   }
+  report.ticks = loop.ticks;
   report.stop_reason = engine.fault();
   engine.stop();
-  report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  report.simulated_s = static_cast<double>(report.ticks) * nominal_s;
+  if (options.channel) options.channel->collect();
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.simulated_s = static_cast<double>(report.ticks) / rate;
   report.period.ticks = report.ticks;
-  percentiles(errors_us, report.period);
+  fill_percentiles(loop.errors_us, report.period);
   return report;
 }
 

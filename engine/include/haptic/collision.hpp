@@ -21,8 +21,9 @@ struct Contact {
   Material material;
 };
 
-// query() and set_material() never allocate or throw: capacities are fixed
-// when the backend is built.
+// query() and set_material() never allocate and should not throw:
+// capacities are fixed when the backend is built. (query() is not noexcept
+// so that the engine can stop a plugin that throws anyway with zero force.)
 class BOOST_SYMBOL_VISIBLE CollisionBackend : public SignalSource {
  public:
   ~CollisionBackend() override;
@@ -31,7 +32,7 @@ class BOOST_SYMBOL_VISIBLE CollisionBackend : public SignalSource {
   virtual std::size_t capacity() const = 0;
   // Moves the proxy toward `hip_world_m` under the surface constraints and
   // writes at most out.size() contacts; returns how many.
-  virtual std::size_t query(const Eigen::Vector3d& hip_world_m, std::span<Contact> out) noexcept = 0;
+  virtual std::size_t query(const Eigen::Vector3d& hip_world_m, std::span<Contact> out) = 0;
   virtual Eigen::Vector3d proxy_position() const = 0;
   // Proxy back to free space (it snaps to the next HIP).
   virtual void reset() = 0;

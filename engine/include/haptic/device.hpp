@@ -39,8 +39,10 @@ using ServoCallback = bool (*)(void* user) noexcept;
 
 // Lifecycle (the engine calls these in order): open -> enable_forces ->
 // {read, write}* -> disable_forces -> close. open() and enable_forces() may
-// throw DeviceError; read() and write() never throw and never allocate: they
-// return false on a fault and last_error() says why.
+// throw DeviceError; read() and write() never allocate and should not throw:
+// they return false on a fault and last_error() says why. (They are not
+// declared noexcept so that the engine can catch a plugin that throws
+// anyway and stop it with zero force instead of terminating.)
 class BOOST_SYMBOL_VISIBLE Device : public SignalSource {
  public:
   ~Device() override;
@@ -52,15 +54,15 @@ class BOOST_SYMBOL_VISIBLE Device : public SignalSource {
   virtual void disable_forces() noexcept = 0;
   virtual void close() noexcept = 0;
 
-  virtual bool read(DeviceState& out) noexcept = 0;
+  virtual bool read(DeviceState& out) = 0;
   // The force to hold until the next write, in N (world frame).
-  virtual bool write(const Eigen::Vector3d& force_N) noexcept = 0;
+  virtual bool write(const Eigen::Vector3d& force_N) = 0;
   virtual std::string last_error() const;
 
   // Simulated devices integrate their physics here: `dt_s` seconds with the
   // last written force held (zero-order hold). Hardware ignores it.
   virtual bool is_simulated() const;
-  virtual void advance(double dt_s) noexcept;
+  virtual void advance(double dt_s);
   // Back to the initial state (simulated devices), with a new random seed.
   virtual void reset(std::uint64_t seed);
 

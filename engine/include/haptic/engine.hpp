@@ -25,6 +25,7 @@ namespace haptic {
 struct EngineOptions {
   std::size_t max_contacts = 16;
   double swap_blend_s = 0.05;  // stabilizer swaps cross-fade over this time
+  std::size_t stuck_ticks = 100;  // device time stamp frozen this long = stuck device
   SafetyOptions safety;
 };
 
@@ -111,6 +112,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
   std::string fault_;
   bool started_ = false;
   bool stopped_ = false;
+  std::size_t stuck_ticks_ = 0;
   std::size_t device_signal_count_ = 0;
   std::size_t stabilizer_signal_count_ = 0;
 };

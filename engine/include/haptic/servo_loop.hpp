@@ -9,6 +9,7 @@
 
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
+#include "haptic/servo_channel.hpp"
 
 namespace haptic {
 
@@ -27,6 +28,9 @@ struct RunOptions {
   // Set by another thread or a signal handler: the loop zeroes the force and
   // stops at the next tick.
   const std::atomic<bool>* stop_requested = nullptr;
+  // Commands from application threads, applied at tick boundaries, and the
+  // latest tick published back (optional).
+  ServoChannel* channel = nullptr;
 };
 
 struct RunReport {

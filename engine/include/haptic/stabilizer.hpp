@@ -21,12 +21,14 @@ struct TickInput {
   Eigen::Vector3d previous_force_N = Eigen::Vector3d::Zero();  // force applied since the last tick
 };
 
-// compute() never allocates, locks or throws.
+// compute() never allocates or locks and should not throw (it is not
+// noexcept so that the engine can stop a plugin that throws anyway, with
+// zero force and a message, instead of terminating).
 class BOOST_SYMBOL_VISIBLE Stabilizer : public SignalSource {
  public:
   ~Stabilizer() override;
   // The force to command this tick, N, world frame.
-  virtual Eigen::Vector3d compute(const TickInput& in) noexcept = 0;
+  virtual Eigen::Vector3d compute(const TickInput& in) = 0;
   virtual void reset() = 0;
 };
 

@@ -18,4 +18,11 @@ haptic_add_plugin(NAME bullet KIND collision
     god_object_backend.cpp
     shape_factory.cpp
     plane_shape.cpp
+    round_shape.cpp
+    cylinder_shape.cpp
+    box_shape.cpp
+    convex_hull_shape.cpp
+    aabb_tree.cpp
+    mesh_shape.cpp
+    mesh_loader.cpp
   LIBRARIES haptic_bullet_collision_libs tinyobjloader::tinyobjloader_double)

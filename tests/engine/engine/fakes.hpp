@@ -1,8 +1,11 @@
 #pragma once
 // Small, exact components for engine tests: a 1-D kinematic device, a floor
 // at y = 0 and a spring stabilizer, so every number has a closed form.
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <thread>
 
 #include "haptic/collision.hpp"
 #include "haptic/device.hpp"
@@ -39,11 +42,16 @@ class ScriptedDevice final : public Device {
   bool write(const Eigen::Vector3d& f) noexcept override {
     last_force = f;
     ++writes;
+    // Fault injection: a slow write makes the servo loop overrun.
+    if (writes >= slow_from && writes < slow_until)
+      std::this_thread::sleep_for(std::chrono::microseconds(slow_write_us));
     return true;
   }
   std::string last_error() const override { return "encoder cable unplugged"; }
   bool is_simulated() const override { return true; }
-  void advance(double dt) noexcept override { t_ += dt; }
+  void advance(double dt) noexcept override {
+    if (!freeze_time) t_ += dt;
+  }
   void reset(std::uint64_t) override { t_ = 0; reads = 0; }
   const std::vector<std::string>& signal_names() const override { return names_; }
   void read_signals(std::span<double> out) const noexcept override {
@@ -55,6 +63,8 @@ class ScriptedDevice final : public Device {
   int opened = 0, enabled = 0, disabled = 0, closed = 0, writes = 0, reads = 0;
   int nan_at_tick = -1;
   bool fail_read = false;
+  bool freeze_time = false;  // a stuck device: its time stamp stops
+  int slow_from = -1, slow_until = -1, slow_write_us = 0;
 
  private:
   DeviceInfo info_;
@@ -85,7 +95,7 @@ class FloorCollision final : public CollisionBackend {
 class SpringStabilizer final : public Stabilizer {
  public:
   explicit SpringStabilizer(double gain = 1.0) : gain_(gain) { names_ = {"last_depth_m"}; }
-  Eigen::Vector3d compute(const TickInput& in) noexcept override {
+  Eigen::Vector3d compute(const TickInput& in) override {
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     depth_ = 0;
     for (const auto& c : in.contacts) {
@@ -93,6 +103,7 @@ class SpringStabilizer final : public Stabilizer {
       depth_ = c.depth_m;
     }
     if (produce_nan) f.x() = std::numeric_limits<double>::quiet_NaN();
+    if (throw_at_call >= 0 && calls_++ == throw_at_call) throw std::runtime_error("boom");
     return f;
   }
   void reset() override { depth_ = 0; }
@@ -101,8 +112,10 @@ class SpringStabilizer final : public Stabilizer {
     if (!out.empty()) out[0] = depth_;
   }
   bool produce_nan = false;
+  int throw_at_call = -1;  // a plugin that throws in its tick
 
  private:
+  int calls_ = 0;
   double gain_;
   double depth_ = 0;
   std::vector<std::string> names_;

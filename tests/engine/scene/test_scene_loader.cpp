@@ -85,7 +85,7 @@ const BadScene kBadScenes[] = {
      "{F}: device.profile: cannot find device profile \"nowhere/none.json\" (looked for: "
      "{D}/nowhere/none.json)"},
     {"profile with a syntax error", R"({"device": {"profile": "loader_broken"}})", {},
-     "{P}/loader_broken.json:3:3: syntax error: while parsing object - unexpected string literal; "
+     "{P}/loader_broken.json:3:13: syntax error: while parsing object - unexpected string literal; "
      "expected '}'"},
     {"profile that names a plugin", R"({"device": {"profile": "loader_with_plugin"}})", {},
      "{P}/loader_with_plugin.json: plugin: not allowed in a device profile (the scene's device "
@@ -207,6 +207,7 @@ TEST_CASE("a profile searched by name lists every place it looked", "[scene][err
                                         (fixtures() / "devices" / file).string() + ", "));
   CHECK_THAT(message, Catch::Contains((profiles() / file).string()));
   CHECK_THAT(message, Catch::Contains((haptic::test::source_dir() / "devices" / file).string()));
+  CHECK_THAT(message, Catch::EndsWith(".json; $HAPTIC_DEVICE_PATH adds folders)"));
 }
 
 TEST_CASE("a complete scene resolves to SI", "[scene]") {

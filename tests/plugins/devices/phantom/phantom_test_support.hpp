@@ -33,6 +33,7 @@ struct Standin {
   STANDIN_HOOK(standin_set_buttons);
   STANDIN_HOOK(standin_freeze);
   STANDIN_HOOK(standin_set_free_running);
+  STANDIN_HOOK(standin_hold_until_servo);
   STANDIN_HOOK(standin_output_force);
   STANDIN_HOOK(standin_commanded_force);
   STANDIN_HOOK(standin_position);

@@ -167,11 +167,11 @@ TEST_CASE("sfa's offset changes only at pressing-path starts, by exactly alpha",
     starts += start ? 1 : 0;
     previous_offset = offset;
   }
-  // 6 cycles: 5 path starts after the first; k_d stays below 10 N/mm so each
-  // start adds +alpha = 0.006 N.
-  CHECK(starts == 5);
-  CHECK(updates == 5);
-  CHECK(previous_offset == Approx(5 * q * 200.0));
+  // 6 cycles: 6 path starts after the first path (minima at 0.375 s + k*0.5 s);
+  // k_d stays below 10 N/mm, so each start adds +alpha = 1 count * 200 N/m.
+  CHECK(starts == 6);
+  CHECK(updates == 6);
+  CHECK(previous_offset == Approx(6 * q * 200.0));
   CHECK(test::signal(s, "displayed_stiffness_N_per_m") < kde);
 }
 
@@ -200,8 +200,9 @@ TEST_CASE("sfa every_sample gives the whole pressing path the slope k_p", "[sfa]
     e_prev = e;
   }
   CHECK(steep > 50);
-  // Each pressing path rises 1 mm: the offset gains 1 mm * 200 N/m = 0.2 N per path.
-  CHECK(test::signal(s, "offset_N") == Approx(5 * 0.2).margin(0.02));
+  // Each full pressing path rises from 1.50 to 2.49 mm (quantized): the offset
+  // gains 0.99 mm * 200 N/m per path; the sixth path is cut at 1.98 mm.
+  CHECK(test::signal(s, "offset_N") == Approx((5 * 0.99e-3 + 0.48e-3) * 200.0).margin(1e-9));
 }
 
 TEST_CASE("sfa lowers the offset when k_d exceeds k_de", "[sfa]") {

@@ -30,6 +30,7 @@ void StandinDevice::reset() {
   damping_N_s_per_m = 1.0;
   external_N = {0, 0, 0};
   frozen = false;
+  hold_until_servo = false;
   free_running = false;
   buttons = 0;
   open = false;
@@ -125,7 +126,6 @@ void StandinDevice::stop_scheduler() {
 
 void StandinDevice::tick() {
   std::lock_guard lock(mutex);
-  step(1.0 / static_cast<double>(rate_hz));
   ticks.fetch_add(1);
   // Highest priority first; stable so equal priorities run in schedule order.
   std::stable_sort(callbacks.begin(), callbacks.end(),
@@ -151,6 +151,11 @@ void StandinDevice::tick() {
       }
     }
   }
+  // The force committed in this tick acts until the next one (zero-order
+  // hold), as the engine's own loop does: read, write, advance.
+  bool servo_running = false;
+  for (const Callback& c : callbacks) servo_running = servo_running || !c.synchronous;
+  if (servo_running || !hold_until_servo) step(1.0 / static_cast<double>(rate_hz));
   sync_done.notify_all();
 }
 

@@ -53,6 +53,7 @@ class StandinDevice {
   double mass_kg = 0, damping_N_s_per_m = 0;
   std::array<double, 3> external_N{};
   bool frozen = false;
+  bool hold_until_servo = false;  // no motion while no asynchronous callback is scheduled
   bool free_running = false;
   int buttons = 0;
 

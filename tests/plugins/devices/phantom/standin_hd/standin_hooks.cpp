@@ -76,6 +76,11 @@ void standin_freeze(int frozen) {
   dev().frozen = frozen != 0;
 }
 
+void standin_hold_until_servo(int hold) {
+  std::lock_guard lock(dev().mutex);
+  dev().hold_until_servo = hold != 0;
+}
+
 void standin_set_free_running(int free_running) {
   std::lock_guard lock(dev().mutex);
   dev().free_running = free_running != 0;

@@ -1,0 +1,42 @@
+#include "haptic/bench/simulation_speed.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "haptic/engine.hpp"
+#include "haptic/errors.hpp"
+#include "haptic/servo_loop.hpp"
+
+namespace haptic::bench {
+
+SimulationSpeed measure_simulation_speed(const Scene& scene, PluginRegistry& registry,
+                                         const SimulationSpeedOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  SimulationSpeed out;
+  out.simulated_s = options.simulated_s > 0.0 ? options.simulated_s : scene.duration_s;
+  const int repeats = std::max(1, options.repeats);
+  std::vector<double> speeds;
+  for (int k = 0; k < repeats; ++k) {
+    auto engine = Engine::from_scene(scene, registry);
+    RunOptions run_options;
+    run_options.duration_s = out.simulated_s;
+    run_options.realtime = false;
+    const auto start = Clock::now();
+    const RunReport report = run(*engine, run_options);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!report.stop_reason.empty())
+      throw Error("simulation speed of " + scene.name + ": the run stopped early: " + report.stop_reason);
+    out.ticks = report.ticks;
+    const double simulated = report.simulated_s;
+    speeds.push_back(wall > 0.0 ? simulated / wall : 0.0);
+    if (k == 0 || wall < out.best_wall_s) out.best_wall_s = wall;
+  }
+  std::sort(speeds.begin(), speeds.end());
+  out.x_realtime = speeds.back();
+  out.median_x_realtime = speeds[speeds.size() / 2];
+  out.ns_per_tick = out.ticks ? out.best_wall_s * 1e9 / static_cast<double>(out.ticks) : 0.0;
+  return out;
+}
+
+}  // namespace haptic::bench

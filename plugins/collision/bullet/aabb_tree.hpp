@@ -1,0 +1,110 @@
+#pragma once
+// A bounding-volume hierarchy of axis-aligned boxes over a set of items
+// (triangles), for first-hit segment queries. Binary, median split on the
+// longest axis, float bounds rounded outward (queries stay exact in double),
+// depth-first layout (left child right after its parent) for cache locality.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace haptic::plugins::bullet {
+
+class AabbTree {
+ public:
+  struct Node {
+    float lo[3];
+    float hi[3];
+    std::uint32_t index;  // leaf: first item; inner: right child
+    std::uint32_t count;  // leaf: item count (> 0); inner: 0
+  };
+
+  // Builds the tree over `boxes`; `order` receives the item permutation:
+  // leaf items are order[index .. index + count).
+  void build(const std::vector<Eigen::AlignedBox3d>& boxes, std::vector<int>& order, int leaf_size = 4);
+
+  // Visits, nearest first, every leaf whose box the segment a + t u,
+  // t in [0, t_max), meets. visit(first, count, t_max) tests the items and
+  // lowers t_max to the best hit so far, which prunes the rest.
+  template <class Visit>
+  void segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv_u, double& t_max,
+                     Visit&& visit) const noexcept;
+
+  std::size_t node_count() const noexcept { return nodes_.size(); }
+  int depth() const noexcept { return depth_; }
+
+ private:
+  static bool enter(const Node& n, const Eigen::Vector3d& a, const Eigen::Vector3d& inv, double t_max,
+                    double& t) noexcept {
+    double t0 = 0.0, t1 = t_max;
+    for (int i = 0; i < 3; ++i) {
+      double ta = (double(n.lo[i]) - a[i]) * inv[i];
+      double tb = (double(n.hi[i]) - a[i]) * inv[i];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = ta > t0 ? ta : t0;
+      t1 = tb < t1 ? tb : t1;
+    }
+    t = t0;
+    return t0 <= t1;
+  }
+  std::uint32_t build_range(const std::vector<Eigen::AlignedBox3d>& boxes,
+                            const std::vector<Eigen::Vector3d>& centroids, std::vector<int>& order,
+                            int begin, int end, int leaf_size, int level);
+
+  std::vector<Node> nodes_;
+  int depth_ = 0;
+};
+
+template <class Visit>
+void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv, double& t_max,
+                             Visit&& visit) const noexcept {
+  if (nodes_.empty()) return;
+  struct Entry {
+    std::uint32_t node;
+    double t;
+  };
+  Entry stack[96];  // depth is bounded by the median split: log2(n) + 1
+  int sp = 0;
+  double t;
+  if (!enter(nodes_[0], a, inv, t_max, t)) return;
+  std::uint32_t i = 0;
+  for (;;) {
+    const Node& n = nodes_[i];
+    bool next = false;
+    if (n.count > 0) {
+      visit(n.index, n.count, t_max);
+    } else {
+      const std::uint32_t l = i + 1, r = n.index;
+      double tl, tr;
+      const bool hl = enter(nodes_[l], a, inv, t_max, tl);
+      const bool hr = enter(nodes_[r], a, inv, t_max, tr);
+      if (hl && hr) {
+        if (tl <= tr) {
+          stack[sp++] = {r, tr};
+          i = l;
+        } else {
+          stack[sp++] = {l, tl};
+          i = r;
+        }
+        next = true;
+      } else if (hl || hr) {
+        i = hl ? l : r;
+        next = true;
+      }
+    }
+    if (next) continue;
+    // Pop the nearest pending node that can still beat the best hit.
+    for (;;) {
+      if (sp == 0) return;
+      const Entry e = stack[--sp];
+      if (e.t < t_max) {
+        i = e.node;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace haptic::plugins::bullet

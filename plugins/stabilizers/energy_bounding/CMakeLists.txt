@@ -1,0 +1,2 @@
+haptic_add_plugin(NAME energy_bounding KIND stabilizer
+  SOURCES energy_bounding_stabilizer.cpp energy_bounding_plugin.cpp LIBRARIES haptic_stabilizers_common)

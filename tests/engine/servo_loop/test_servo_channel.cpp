@@ -1,0 +1,92 @@
+// Application threads and the servo thread: swaps, material changes and
+// stops go in through the channel and apply at tick boundaries; the latest
+// tick comes out without blocking the servo thread.
+#include <thread>
+
+#include <catch2/catch.hpp>
+
+#include "alloc_counter.hpp"
+#include "fakes.hpp"
+#include "haptic/servo_loop.hpp"
+
+using namespace haptic;
+using haptic::test::FloorCollision;
+using haptic::test::ScriptedDevice;
+using haptic::test::SpringStabilizer;
+
+TEST_CASE("commands from another thread reach the running servo loop", "[servo][channel]") {
+  auto device = std::make_unique<ScriptedDevice>(-0.002, 0.0);  // 2 mm deep
+  auto* d = device.get();
+  EngineOptions eo;
+  eo.swap_blend_s = 0.01;
+  Engine engine(std::move(device), std::make_unique<FloorCollision>(500.0),
+                std::make_unique<SpringStabilizer>(), eo);
+  ServoChannel channel;
+  RunOptions o;
+  o.duration_s = 3.0;
+  o.realtime = true;
+  o.channel = &channel;
+  Recorder recorder(engine.record_columns(), 4000);
+  o.recorder = &recorder;
+
+  std::thread application([&] {
+    auto wait_for = [&](double t) {
+      while (channel.latest().time_s < t) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    };
+    wait_for(0.05);
+    const TickRecord seen = channel.latest();
+    CHECK(seen.applied_force_N.y() == Approx(1.0));  // 500 N/m * 2 mm
+    REQUIRE(channel.request_swap(std::make_unique<SpringStabilizer>(2.0)));
+    wait_for(0.10);
+    CHECK(channel.latest().applied_force_N.y() == Approx(2.0));
+    CHECK(channel.collect() == 1);  // the old stabilizer, deleted here, off the servo thread
+    Material stiffer;
+    stiffer.stiffness_N_per_m = 1000.0;
+    REQUIRE(channel.request_material(0, stiffer));
+    wait_for(0.15);
+    CHECK(channel.latest().applied_force_N.y() == Approx(4.0));
+    std::uint64_t sequence = 0;
+    channel.latest(&sequence);
+    CHECK(sequence >= 150);
+    channel.request_stop();
+  });
+  const RunReport report = run(engine, o);
+  application.join();
+  CHECK(report.stop_reason == "emergency stop: stop requested (signal or application)");
+  CHECK(report.ticks < 1000);
+  CHECK(d->last_force.isZero());
+  // The swap blended 1 N -> 2 N over 10 ms: each tick moves the force by
+  // 1 N * (its measured period / 10 ms), never the whole 1 N step.
+  const auto fy = recorder.series("fy_N");
+  const auto t = recorder.series("time_s");
+  double largest = 0, bound = 0;
+  for (std::size_t i = 1; i < fy.size(); ++i)
+    if (fy[i - 1] > 0.5 && fy[i] < 2.5 && std::abs(fy[i] - fy[i - 1]) > 1e-12) {
+      largest = std::max(largest, std::abs(fy[i] - fy[i - 1]));
+      bound = std::max(bound, 1.0 * (t[i] - t[i - 1]) / 0.01);
+    }
+  CHECK(largest > 0.0);
+  CHECK(largest <= bound + 1e-9);
+  CHECK(largest < 0.5);
+}
+
+TEST_CASE("applying commands and publishing do not allocate on the servo thread", "[servo][channel][allocation]") {
+  Engine engine(std::make_unique<ScriptedDevice>(-0.001, 0.0), std::make_unique<FloorCollision>(500.0),
+                std::make_unique<SpringStabilizer>());
+  ServoChannel channel;
+  engine.start();
+  auto next = std::make_unique<SpringStabilizer>(3.0);  // built off the servo thread
+  REQUIRE(channel.request_swap(std::move(next)));
+  Material m;
+  m.stiffness_N_per_m = 800;
+  REQUIRE(channel.request_material(0, m));
+  haptic::test::AllocationScope scope;
+  for (int i = 0; i < 200; ++i) {
+    channel.apply(engine);
+    REQUIRE(engine.tick(1e-3));
+    engine.device().advance(1e-3);
+    channel.publish(engine.last());
+  }
+  CHECK(scope.allocations() == 0);
+  CHECK(channel.latest().applied_force_N.y() == Approx(3.0 * 800 * 0.001));
+}

@@ -1,0 +1,185 @@
+// haptic::run in its three modes, with fault injection: overrun bursts, a
+// stuck device, a plugin that throws, a stop request, a device scheduler.
+#include <atomic>
+#include <thread>
+
+#include <catch2/catch.hpp>
+
+#include "fakes.hpp"
+#include "haptic/servo_loop.hpp"
+
+using namespace haptic;
+using haptic::test::FloorCollision;
+using haptic::test::ScriptedDevice;
+using haptic::test::SpringStabilizer;
+
+namespace {
+struct Rig {
+  ScriptedDevice* device;
+  SpringStabilizer* stabilizer;
+  std::unique_ptr<Engine> engine;
+};
+Rig rig(double y0 = -0.001, double vy = 0.0) {
+  auto d = std::make_unique<ScriptedDevice>(y0, vy);
+  auto s = std::make_unique<SpringStabilizer>();
+  Rig r{d.get(), s.get(), nullptr};
+  r.engine = std::make_unique<Engine>(std::move(d), std::make_unique<FloorCollision>(500.0), std::move(s));
+  return r;
+}
+}  // namespace
+
+TEST_CASE("a fast run ticks duration times rate and logs every tick", "[servo]") {
+  auto r = rig(0.001, -0.01);
+  Recorder recorder(r.engine->record_columns(), 1000);
+  RunOptions o;
+  o.duration_s = 0.25;
+  o.recorder = &recorder;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.ticks == 250);
+  CHECK(recorder.rows() == 250);
+  CHECK(report.simulated_s == Approx(0.25));
+  CHECK(report.stop_reason.empty());
+  CHECK(r.device->last_force.isZero());  // stop() zeroes the force
+  CHECK(r.device->closed == 1);
+  // The device's clock advanced once per tick: the last row is 249 ms in.
+  CHECK(recorder.at(249, recorder.column("device.true_y_m")) == Approx(0.001 - 0.01 * 0.249));
+}
+
+TEST_CASE("a real-time run reports ordered period statistics", "[servo]") {
+  auto r = rig();
+  RunOptions o;
+  o.duration_s = 0.1;
+  o.realtime = true;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.ticks == 100);
+  CHECK(report.period.ticks == 100);
+  CHECK(report.period.p50_us >= 0.0);
+  CHECK(report.period.p50_us <= report.period.p99_us);
+  CHECK(report.period.p99_us <= report.period.p99_9_us);
+  CHECK(report.period.p99_9_us <= report.period.max_us);
+}
+
+TEST_CASE("an overrun burst is counted and its missed periods skipped", "[servo][fault]") {
+  auto r = rig();
+  r.device->slow_from = 20;  // writes 20..22 take 3.5 ms each
+  r.device->slow_until = 23;
+  r.device->slow_write_us = 3500;
+  RunOptions o;
+  o.duration_s = 0.1;
+  o.realtime = true;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.stop_reason.empty());
+  CHECK(report.period.overruns >= 3);
+  CHECK(report.period.skipped_periods >= 9);  // ~3 periods missed per slow tick
+  CHECK(report.period.max_us >= 2500.0);
+  CHECK(report.ticks == 100);  // skipped periods are skipped, not burst through
+}
+
+TEST_CASE("too many consecutive overruns stop the loop with zero force", "[servo][fault]") {
+  auto r = rig();
+  r.device->slow_from = 10;
+  r.device->slow_until = 1000;
+  r.device->slow_write_us = 2500;
+  RunOptions o;
+  o.duration_s = 1.0;
+  o.realtime = true;
+  o.max_consecutive_overruns = 3;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.stop_reason == "emergency stop: too many consecutive overruns of the servo period");
+  CHECK(report.ticks < 20);
+  CHECK(r.device->last_force.isZero());
+}
+
+TEST_CASE("a stuck device stops the run with zero force", "[servo][fault]") {
+  auto r = rig();
+  RunOptions o;
+  o.duration_s = 1.0;
+  r.engine->start();
+  for (int i = 0; i < 10; ++i) {
+    REQUIRE(r.engine->tick(1e-3));
+    r.device->advance(1e-3);
+  }
+  r.device->freeze_time = true;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.stop_reason == "device: stuck: its time stamp has not advanced for 100 ticks");
+  CHECK(report.ticks == 100);  // one more fresh sample, then 100 frozen ones
+  CHECK(r.device->last_force.isZero());
+}
+
+TEST_CASE("a plugin that throws in the tick is stopped with zero force", "[servo][fault]") {
+  auto r = rig();
+  r.stabilizer->throw_at_call = 30;
+  RunOptions o;
+  o.duration_s = 1.0;
+  const RunReport report = run(*r.engine, o);
+  CHECK(report.stop_reason == "stabilizer: threw in the servo tick: boom");
+  CHECK(report.ticks == 30);
+  CHECK(r.device->last_force.isZero());
+}
+
+TEST_CASE("a stop request (SIGINT, SIGTERM, the application) zeroes the force", "[servo][fault]") {
+  auto r = rig();
+  std::atomic<bool> stop{false};
+  RunOptions o;
+  o.duration_s = 5.0;
+  o.realtime = true;
+  o.stop_requested = &stop;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    stop = true;
+  });
+  const RunReport report = run(*r.engine, o);
+  stopper.join();
+  CHECK(report.stop_reason == "emergency stop: stop requested (signal or application)");
+  CHECK(report.ticks < 1000);
+  CHECK(r.device->last_force.isZero());
+}
+
+namespace {
+// A device whose vendor library runs the servo thread.
+class SchedulingDevice final : public Device {
+ public:
+  SchedulingDevice() { info_.rate_hz = 1000; info_.max_force_N = 5; }
+  const DeviceInfo& info() const override { return info_; }
+  void open() override {}
+  void enable_forces() override {}
+  void disable_forces() noexcept override {}
+  void close() noexcept override {}
+  bool read(DeviceState& s) override {
+    s.position_m = {0, -0.001, 0};
+    s.time_s = ++reads * 1e-3;
+    return true;
+  }
+  bool write(const Eigen::Vector3d& f) override { last = f; return true; }
+  bool has_own_scheduler() const override { return true; }
+  void start_scheduler(ServoCallback tick, void* user) override {
+    thread_ = std::thread([=, this] {
+      while (!stop_ && tick(user)) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    });
+  }
+  void stop_scheduler() noexcept override {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  std::atomic<int> reads{0};
+  Eigen::Vector3d last = Eigen::Vector3d::Ones();
+
+ private:
+  DeviceInfo info_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+}  // namespace
+
+TEST_CASE("a device with its own scheduler drives the ticks", "[servo]") {
+  auto device = std::make_unique<SchedulingDevice>();
+  auto* d = device.get();
+  Engine engine(std::move(device), std::make_unique<FloorCollision>(500.0), std::make_unique<SpringStabilizer>());
+  RunOptions o;
+  o.duration_s = 0.05;
+  const RunReport report = run(engine, o);
+  CHECK(report.ticks == 50);
+  CHECK(d->reads == 50);
+  CHECK(d->last.isZero());
+  CHECK(report.stop_reason.empty());
+}

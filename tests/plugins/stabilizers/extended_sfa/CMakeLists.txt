@@ -1,0 +1,2 @@
+haptic_add_test(NAME test_stabilizer_extended_sfa SOURCES test_extended_sfa.cpp
+  LIBRARIES haptic_stabilizer_extended_sfa_static)
