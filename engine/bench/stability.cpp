@@ -15,25 +15,23 @@ const char* to_string(StabilityVerdict verdict) {
 
 namespace {
 
-// Peak-to-peak of the residual after a least-squares line over [begin, end).
+// Peak-to-peak of the residual after removing the line through the means of
+// the block's two halves (unbiased for a ramp, and, unlike a least-squares
+// line, not tilted by an oscillation that fills each half).
 double detrended_peak_to_peak(std::span<const double> t, std::span<const double> y, std::size_t begin,
                               std::size_t end) {
-  const double n = static_cast<double>(end - begin);
-  double st = 0, sy = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    st += t[i];
-    sy += y[i];
-  }
-  const double mt = st / n, my = sy / n;
-  double stt = 0, sty = 0;
-  for (std::size_t i = begin; i < end; ++i) {
-    stt += (t[i] - mt) * (t[i] - mt);
-    sty += (t[i] - mt) * (y[i] - my);
-  }
-  const double slope = stt > 0 ? sty / stt : 0.0;
+  const std::size_t mid = begin + (end - begin) / 2;
+  const auto mean = [&](std::span<const double> v, std::size_t a, std::size_t b) {
+    double s = 0;
+    for (std::size_t i = a; i < b; ++i) s += v[i];
+    return s / static_cast<double>(b - a);
+  };
+  const double t1 = mean(t, begin, mid), y1 = mean(y, begin, mid);
+  const double t2 = mean(t, mid, end), y2 = mean(y, mid, end);
+  const double slope = t2 > t1 ? (y2 - y1) / (t2 - t1) : 0.0;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (std::size_t i = begin; i < end; ++i) {
-    const double r = y[i] - my - slope * (t[i] - mt);
+    const double r = y[i] - y1 - slope * (t[i] - t1);
     lo = std::min(lo, r);
     hi = std::max(hi, r);
   }
@@ -103,11 +101,12 @@ StabilityResult classify_stability(std::span<const double> time_s, std::span<con
   const bool growing = r.growth > o.growth_limit && r.last_envelope_m > 2.0 * floor;
   if (r.lost_contact) {
     why << "lost contact on " << r.samples_out_of_contact << " samples of the hold window";
+  } else if (growing) {
+    why << "growing oscillation: envelope ratio " << r.growth << " > " << o.growth_limit
+        << ", peak-to-peak " << peak * 1e3 << " mm";
   } else if (sustained) {
     why << "sustained oscillation: peak-to-peak " << peak * 1e3 << " mm > limit " << limit * 1e3
         << " mm, envelope ratio " << r.growth;
-  } else if (growing) {
-    why << "growing oscillation: envelope ratio " << r.growth << " > " << o.growth_limit;
   } else {
     why << "peak-to-peak " << peak * 1e3 << " mm (limit " << limit * 1e3 << " mm), envelope ratio "
         << r.growth;

@@ -244,7 +244,7 @@ void merge_profile(json& document, const std::string& file, const fs::path& scen
   const auto device = document.find("device");
   if (device == document.end() || !device->is_object()) return;
   const auto profile = device->find("profile");
-  if (profile == device->end()) return;
+  if (profile == device->end() || profile->is_null()) return;  // null: --set device.profile=null
   const Where where{file, "device.profile"};
   const std::string name =
       string_value(*profile, where, "the name of a device profile or a path to one (a string)");
@@ -378,6 +378,24 @@ std::vector<Eigen::Vector3d> hull_points(const json& value, const Where& where) 
   return points;
 }
 
+// File units to metres: a number (0.001), or the length of one file unit ("1 mm").
+double mesh_scale(const json& value, const Where& where) {
+  double scale = 0.0;
+  bool read = false;
+  for (const char* unit : {"1", "m"}) {
+    try {
+      scale = to_si(value, unit, where.str());
+      read = true;
+      break;
+    } catch (const UnitError&) {
+    }
+  }
+  if (!read || !std::isfinite(scale) || !(scale > 0.0))
+    fail(where, "expected a scale > 0 (a number, or the length of one file unit such as \"1 mm\"), "
+                "found " + found(value));
+  return scale;
+}
+
 SceneObject scene_object(const json& value, std::size_t index, const Where& where,
                          const fs::path& scene_dir) {
   if (!value.is_object())
@@ -446,8 +464,7 @@ SceneObject scene_object(const json& value, std::size_t index, const Where& wher
       if (!fs::is_regular_file(path, ec))
         fail(where / "file", "cannot find mesh file \"" + file + "\" (looked for " + path.string() + ")");
       object.mesh_file = path;
-      if (const json* v = find(value, "scale"))
-        object.mesh_scale = quantity(*v, "m", where / "scale", Bound::positive);
+      if (const json* v = find(value, "scale")) object.mesh_scale = mesh_scale(*v, where / "scale");
       break;
     }
   }
@@ -558,7 +575,8 @@ Scene parse_scene(json document, const fs::path& file, std::span<const std::stri
   if (const json* v = find(document, "duration"))
     scene.duration_s = quantity(*v, "s", top / "duration", Bound::positive);
   if (const json* v = find(document, "seed")) {
-    if (v->is_number_unsigned())
+    // Parsed JSON gives unsigned numbers; a document built in C++ may hold signed ones.
+    if (v->is_number_unsigned() || (v->is_number_integer() && v->get<std::int64_t>() >= 0))
       scene.seed = v->get<std::uint64_t>();
     else
       fail(top / "seed", "expected an integer >= 0, found " + found(*v));

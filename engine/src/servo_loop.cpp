@@ -1,6 +1,7 @@
 #include "haptic/servo_loop.hpp"
 
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <time.h>
 
@@ -34,6 +35,9 @@ void sleep_until_ns(std::int64_t t) {
 
 // Real-time settings help but are never required: warn and go on.
 void prepare_realtime_thread() {
+  // The default 50 us timer slack of normal threads shows up directly as
+  // period error; ask for none.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     std::fprintf(stderr, "haptic: warning: mlockall refused; page faults may delay ticks\n");
   sched_param param{};
@@ -154,8 +158,13 @@ RunReport run(Engine& engine, const RunOptions& options) {
     const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / rate));
     std::int64_t next = now_ns();
     std::size_t consecutive_overruns = 0;
+    const auto spin_ns = static_cast<std::int64_t>(options.spin_before_deadline_us * 1e3);
     for (;;) {
-      sleep_until_ns(next);
+      // Sleep to just before the deadline, then spin the rest: wake-up
+      // latency of the scheduler no longer adds to the period error.
+      sleep_until_ns(next - spin_ns);
+      while (now_ns() < next) {
+      }
       const double period = loop.measure_period(now_ns());
       const bool more = loop.step(period);
       if (engine.running()) device.advance(period);

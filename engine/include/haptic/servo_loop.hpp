@@ -25,6 +25,9 @@ struct RunOptions {
   bool realtime = false;       // false: simulate as fast as possible
   Recorder* recorder = nullptr;
   std::size_t max_consecutive_overruns = 10;  // then stop with zero force
+  // Real time: sleep until this long before each deadline, then spin (costs
+  // this much CPU per period, removes the scheduler's wake-up latency).
+  double spin_before_deadline_us = 30.0;
   // Set by another thread or a signal handler: the loop zeroes the force and
   // stops at the next tick.
   const std::atomic<bool>* stop_requested = nullptr;

@@ -32,6 +32,11 @@ class AabbTree {
   void segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv_u, double& t_max,
                      Visit&& visit) const noexcept;
 
+  // Calls visit(item) for every leaf item whose leaf box overlaps [lo, hi]
+  // (a superset of the items whose own boxes do; the caller filters).
+  template <class Visit>
+  void box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const;
+
   std::size_t node_count() const noexcept { return nodes_.size(); }
   int depth() const noexcept { return depth_; }
 
@@ -103,6 +108,26 @@ void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& in
         i = e.node;
         break;
       }
+    }
+  }
+}
+
+template <class Visit>
+void AabbTree::box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  std::vector<std::uint32_t> stack{0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[stack.back()];
+    const std::uint32_t i = stack.back();
+    stack.pop_back();
+    bool overlap = true;
+    for (int k = 0; k < 3; ++k) overlap = overlap && double(n.lo[k]) <= hi[k] && double(n.hi[k]) >= lo[k];
+    if (!overlap) continue;
+    if (n.count > 0) {
+      for (std::uint32_t j = n.index; j < n.index + n.count; ++j) visit(j);
+    } else {
+      stack.push_back(i + 1);
+      stack.push_back(n.index);
     }
   }
 }

@@ -40,7 +40,7 @@ void GodObjectBackend::read_signals(std::span<double> out) const noexcept {
 }
 
 bool GodObjectBackend::sweep(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int ignore,
-                             SegmentHit& hit, int& object) const noexcept {
+                             SegmentHit& hit, int& object, int hint_object, int hint_feature) const noexcept {
   if (a == b) return false;
   const Eigen::Vector3d inv = safe_inverse(b - a);
   double best = 1.0;
@@ -51,7 +51,9 @@ bool GodObjectBackend::sweep(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
     const Shape& s = *shapes_[i];
     const Bounds& bb = s.bounds();
     if (!bb.unbounded && !segment_hits_bounds(a, inv, bb.min, bb.max, best)) continue;
-    if (s.intersect(a, b, best, h)) {
+    const bool found_here = int(i) == hint_object ? s.intersect_near(hint_feature, a, b, best, h)
+                                                  : s.intersect(a, b, best, h);
+    if (found_here) {
       hit = h;
       object = int(i);
       best = h.t;
@@ -184,7 +186,9 @@ std::size_t GodObjectBackend::query(const Eigen::Vector3d& hip, std::span<Contac
   for (; iter < kMaxIterations; ++iter) {
     refine_round(hip, p);
     const Eigen::Vector3d goal = solve_goal(hip, p);
-    if (sweep(p, goal, -1, hit, object)) {
+    const int hint_object = count_ == 1 ? constraints_[0].object : -1;
+    const int hint_feature = count_ == 1 ? constraints_[0].feature : -1;
+    if (sweep(p, goal, -1, hit, object, hint_object, hint_feature)) {
       p = hit.point + kSkin * hit.normal;
       add_constraint(hit, object);
       continue;

@@ -50,8 +50,11 @@ class GodObjectBackend final : public CollisionBackend {
     int feature = -1;
   };
 
-  bool sweep(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int ignore, SegmentHit& hit,
-             int& object) const noexcept;
+  // First hit of a -> b over all objects but `ignore`. When the segment
+  // slides on (hint_object, hint_feature), that shape may use the feature's
+  // neighbourhood.
+  bool sweep(const Eigen::Vector3d& a, const Eigen::Vector3d& b, int ignore, SegmentHit& hit, int& object,
+             int hint_object = -1, int hint_feature = -1) const noexcept;
   Eigen::Vector3d solve_goal(const Eigen::Vector3d& hip, const Eigen::Vector3d& fallback) const noexcept;
   bool feasible(const Eigen::Vector3d& x) const noexcept;
   void add_constraint(const SegmentHit& hit, int object) noexcept;

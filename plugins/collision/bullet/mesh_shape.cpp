@@ -10,6 +10,8 @@ namespace haptic::plugins::bullet {
 
 namespace {
 constexpr double kBaryTol = 1e-9;  // triangles grown by this (barycentric) so shared edges never leak
+constexpr double kNear = 1e-8;     // m, margin of a triangle's neighbourhood box (> kSkin)
+constexpr std::size_t kMaxNear = 48;  // longer lists are slower than the tree
 }
 
 MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool bullet_tree) {
@@ -60,7 +62,27 @@ MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool 
   std::vector<int> order;
   tree_.build(boxes, order, 4);
   triangles_.resize(tris.size());
-  for (std::size_t i = 0; i < order.size(); ++i) triangles_[i] = tris[order[i]];
+  std::vector<Eigen::AlignedBox3d> sorted_boxes(tris.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    triangles_[i] = tris[order[i]];
+    sorted_boxes[i] = boxes[order[i]];
+  }
+  near_box_.resize(tris.size());
+  near_begin_.reserve(tris.size() + 1);
+  std::vector<std::uint32_t> list;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    Eigen::AlignedBox3d region = sorted_boxes[i];
+    region.min().array() -= kNear;
+    region.max().array() += kNear;
+    near_box_[i] = region;
+    list.clear();
+    tree_.box_query(region.min(), region.max(), [&](std::uint32_t j) {
+      if (sorted_boxes[j].intersects(region)) list.push_back(j);
+    });
+    near_begin_.push_back(std::uint32_t(near_.size()));
+    if (list.size() <= kMaxNear) near_.insert(near_.end(), list.begin(), list.end());
+  }
+  near_begin_.push_back(std::uint32_t(near_.size()));
 }
 
 MeshShape::~MeshShape() = default;
@@ -69,9 +91,11 @@ bool MeshShape::crosses(const Triangle& tri, const Eigen::Vector3d& a, const Eig
                         double& best, double& side) noexcept {
   const double s0 = tri.n.dot(a) - tri.d;
   const double s1 = tri.n.dot(b) - tri.d;
-  if (!((s0 > 0.0 && s1 < 0.0) || (s0 < 0.0 && s1 > 0.0))) return false;
+  // A segment that ends exactly on the plane counts as crossing it, so a HIP
+  // landing on a sheet cannot step through it on the next tick.
+  if (!((s0 > 0.0 && s1 <= 0.0) || (s0 < 0.0 && s1 >= 0.0))) return false;
   const double t = s0 / (s0 - s1);
-  if (t >= best) return false;
+  if (t > best) return false;
   const Eigen::Vector3d w = a + t * (b - a) - tri.v0;
   const double u = w.dot(tri.du), v = w.dot(tri.dv);
   if (u < -kBaryTol || v < -kBaryTol || u + v > 1.0 + kBaryTol) return false;
@@ -122,6 +146,29 @@ bool MeshShape::intersect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
       }
     });
   }
+  return finish(a, b, best, side, found, hit);
+}
+
+bool MeshShape::intersect_near(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
+                               SegmentHit& hit) const noexcept {
+  if (feature < 0 || std::size_t(feature) >= near_box_.size()) return intersect(a, b, t_max, hit);
+  const std::uint32_t begin = near_begin_[std::size_t(feature)], end = near_begin_[std::size_t(feature) + 1];
+  const Eigen::AlignedBox3d& region = near_box_[std::size_t(feature)];
+  if (begin == end || !region.contains(a) || !region.contains(b)) return intersect(a, b, t_max, hit);
+  double best = t_max, side = 1.0;
+  int found = -1;
+  for (std::uint32_t k = begin; k < end; ++k) {
+    double s;
+    if (crosses(triangles_[near_[k]], a, b, best, s)) {
+      found = int(near_[k]);
+      side = s;
+    }
+  }
+  return finish(a, b, best, side, found, hit);
+}
+
+bool MeshShape::finish(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double best, double side, int found,
+                       SegmentHit& hit) const noexcept {
   if (found < 0) return false;
   const Triangle& tri = triangles_[std::size_t(found)];
   const Eigen::Vector3d x = a + best * (b - a);

@@ -23,6 +23,8 @@ class MeshShape final : public Shape {
 
   bool intersect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
                  SegmentHit& hit) const noexcept override;
+  bool intersect_near(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
+                      SegmentHit& hit) const noexcept override;
   bool supports(int feature, const Eigen::Vector3d& p) const noexcept override;
   bool convex() const noexcept override { return false; }
   long long triangle_count() const noexcept override { return (long long)(triangles_.size()); }
@@ -39,7 +41,17 @@ class MeshShape final : public Shape {
                       double& best, double& side) noexcept;
 
  private:
+  bool finish(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double best, double side, int found,
+              SegmentHit& hit) const noexcept;
+
   std::vector<Triangle> triangles_;  // in tree order for the own tree
+  // Neighbourhood of each triangle (own tree only): its box grown by kNear,
+  // and every triangle whose box meets that region (CSR lists; an empty
+  // list = too many, use the tree). A segment inside the region can only
+  // cross triangles of the list.
+  std::vector<Eigen::AlignedBox3d> near_box_;
+  std::vector<std::uint32_t> near_begin_;
+  std::vector<std::uint32_t> near_;
   AabbTree tree_;
   // Bullet's tree: triangles_ stay in file order, indexed by Bullet.
   std::vector<double> bt_vertices_;

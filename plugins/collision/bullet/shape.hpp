@@ -38,6 +38,15 @@ class Shape {
   virtual bool intersect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
                          SegmentHit& hit) const noexcept = 0;
 
+  // The same, for a segment that starts on `feature` (the proxy sliding on
+  // it): shapes may use a precomputed neighbourhood of the feature when the
+  // whole segment lies in it. Exact either way.
+  virtual bool intersect_near(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
+                              SegmentHit& hit) const noexcept {
+    (void)feature;
+    return intersect(a, b, t_max, hit);
+  }
+
   // Whether the proxy at p (on the constraint plane of `feature`, kSkin out)
   // still lies over that feature, so the plane is still the surface there.
   virtual bool supports(int feature, const Eigen::Vector3d& p) const noexcept = 0;

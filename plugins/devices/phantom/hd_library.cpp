@@ -14,7 +14,7 @@ constexpr const char* kInstallAdvice =
     "Install 3D Systems' OpenHaptics for Linux (it provides libHD.so, normally in /usr/lib or "
     "/usr/lib64) and your device's driver (Phantom Premium/Desktop/Omni: the PHANToM Device "
     "Drivers with libPhantomIOLib42.so; Touch: the Touch device driver). libHD.so also needs "
-    "libncurses.so.5 and libtinfo.so.5 (Debian/Ubuntu: apt install libncurses5). Or set "
+    "libncurses.so.5 (Debian 12 / Ubuntu 22.04: apt install libncurses5). Or set "
     "HAPTIC_HD_LIBRARY=/path/to/libHD.so (it wins over the scene's device.library). "
     "See docs/phantom.md.";
 
@@ -40,6 +40,16 @@ std::string missing_object(const std::string& loader_message) {
   auto from = loader_message.rfind(prefix, at);
   from = from == std::string::npos ? 0 : from + prefix.size();
   return loader_message.substr(from, at - from);
+}
+
+// The loader's own words, without Boost.DLL's wrapping around them.
+std::string loader_reason(const std::string& what) {
+  const std::string prefix = "dlerror system message: ";
+  const auto from = what.find(prefix);
+  if (from == std::string::npos) return what;
+  std::string reason = what.substr(from + prefix.size());
+  if (const auto end = reason.rfind("): "); end != std::string::npos) reason.erase(end);
+  return reason;
 }
 
 }  // namespace
@@ -84,8 +94,8 @@ std::unique_ptr<HdLibrary> HdLibrary::load(const std::vector<std::string>& candi
       lib->path_ = candidate;
       break;
     } catch (const boost::system::system_error& e) {
-      last_reason = e.what();
-      tried << ": " << e.what();
+      last_reason = loader_reason(e.what());
+      tried << ": " << last_reason;
     }
   }
   if (!loaded) {

@@ -18,6 +18,16 @@ constexpr double kPerMillimetreToPerMetre = 1e3;  // N/mm -> N/m, N*s/mm -> N*s/
 constexpr hd::HDulong kFallbackRateHz = 1000;   // every Phantom model runs at 1 kHz
 constexpr int kMaxCalibrationUpdates = 100;
 
+// True on the HD scheduler thread while one of this plugin's callbacks runs.
+// The engine may stop (disable, close) from inside its tick; the HD cannot
+// unschedule, stop its scheduler or close the device from its own thread, so
+// those steps wait for the next call from another thread.
+thread_local bool t_in_hd_callback = false;
+struct InCallback {
+  InCallback() { t_in_hd_callback = true; }
+  ~InCallback() { t_in_hd_callback = false; }
+};
+
 std::string hex(unsigned value) {
   char text[16];
   std::snprintf(text, sizeof text, "0x%X", value);
@@ -29,10 +39,9 @@ const char* manual_calibration_instructions(hd::HDint style) {
     return "put the stylus into its inkwell (the holder on the base) and keep it there while "
            "the device opens, then run again";
   if (style & hd::HD_CALIBRATION_ENCODER_RESET)
-    return "hold the arm in its reset (home) position as the device's manual shows (Phantom "
-           "Premium: the arm in the neutral posture with the gimbal in its calibration "
-           "fixture), reset the encoders there (the vendor's PHANToM Test / diagnostic tool "
-           "does it), then run again";
+    return "hold the arm in its reset (home) position as the device's manual shows, reset "
+           "the encoders there (the vendor's PHANToM Test / diagnostic tool does it), then run "
+           "again";
   if (style & hd::HD_CALIBRATION_AUTO)
     return "move the arm slowly through its whole workspace, to every limit, until the "
            "device has seen its range, then run again";
@@ -211,6 +220,7 @@ void PhantomDevice::set_rate() {
 }
 
 hd::HDCallbackCode PhantomDevice::calibration_status_callback(void* self) noexcept {
+  const InCallback scope;
   auto& d = *static_cast<PhantomDevice*>(self);
   d.lib_->beginFrame(d.handle_);
   d.calibration_status_ = d.lib_->checkCalibration();
@@ -269,6 +279,7 @@ void PhantomDevice::read_state_in_frame() noexcept {
 }
 
 hd::HDCallbackCode PhantomDevice::initial_state_callback(void* self) noexcept {
+  const InCallback scope;
   auto& d = *static_cast<PhantomDevice*>(self);
   d.lib_->beginFrame(d.handle_);
   d.read_state_in_frame();
@@ -277,6 +288,7 @@ hd::HDCallbackCode PhantomDevice::initial_state_callback(void* self) noexcept {
 }
 
 hd::HDCallbackCode PhantomDevice::zero_force_callback(void* self) noexcept {
+  const InCallback scope;
   auto& d = *static_cast<PhantomDevice*>(self);
   const double zero[3] = {0, 0, 0};
   d.lib_->beginFrame(d.handle_);
@@ -295,6 +307,7 @@ void PhantomDevice::record_fault(const hd::HDErrorInfo& error) noexcept {
 
 // The servo tick, on the HD scheduler thread at maximum priority.
 hd::HDCallbackCode PhantomDevice::servo_callback(void* self) noexcept {
+  const InCallback scope;
   auto& d = *static_cast<PhantomDevice*>(self);
   const HdLibrary& hd = *d.lib_;
   const double zero[3] = {0, 0, 0};
@@ -313,8 +326,9 @@ hd::HDCallbackCode PhantomDevice::servo_callback(void* self) noexcept {
   // read() fails and the engine stops itself (and tells run() to finish).
   const bool go = d.tick_ ? d.tick_(d.user_) : true;
   bool faulted = d.fault_.load(std::memory_order_acquire) != Fault::none;
+  const bool stopping = d.stop_requested_.load(std::memory_order_acquire);  // set by the tick?
   const double force[3] = {d.command_N_.x(), d.command_N_.y(), d.command_N_.z()};
-  hd.setDoublev(hd::HD_CURRENT_FORCE, (go && !faulted) ? force : zero);
+  hd.setDoublev(hd::HD_CURRENT_FORCE, (go && !faulted && !stopping) ? force : zero);
   hd.endFrame(d.handle_);
 
   if (!faulted) {
@@ -334,7 +348,7 @@ hd::HDCallbackCode PhantomDevice::servo_callback(void* self) noexcept {
     return hd::HD_CALLBACK_DONE;
   }
   d.ticks_.fetch_add(1, std::memory_order_relaxed);
-  return go ? hd::HD_CALLBACK_CONTINUE : hd::HD_CALLBACK_DONE;
+  return (go && !stopping) ? hd::HD_CALLBACK_CONTINUE : hd::HD_CALLBACK_DONE;
 }
 
 void PhantomDevice::enable_forces() {
@@ -353,7 +367,8 @@ void PhantomDevice::enable_forces() {
 
 void PhantomDevice::zero_force_now() noexcept {
   command_N_.setZero();
-  if (open_ && hd_scheduler_running_) {
+  // Inside a callback the servo frame itself writes zero (stop_requested_).
+  if (open_ && hd_scheduler_running_ && !t_in_hd_callback) {
     lib_->scheduleSynchronous(&zero_force_callback, this, hd::HD_MAX_SCHEDULER_PRIORITY);
     drain_errors();
   }
@@ -361,13 +376,15 @@ void PhantomDevice::zero_force_now() noexcept {
 
 void PhantomDevice::disable_forces() noexcept {
   if (!open_) return;
+  if (t_in_hd_callback) stop_requested_.store(true, std::memory_order_release);
   zero_force_now();
   lib_->disable(hd::HD_FORCE_OUTPUT);
-  drain_errors();
+  if (!t_in_hd_callback) drain_errors();  // the servo callback drains its own
 }
 
 void PhantomDevice::start_scheduler(ServoCallback tick, void* user) {
   if (!open_) throw DeviceError("phantom: start_scheduler() before open()");
+  if (close_pending_) throw DeviceError("phantom: start_scheduler() after the device was closed");
   if (servo_scheduled_) throw DeviceError("phantom: the servo callback is already scheduled");
   tick_ = tick;
   user_ = user;
@@ -378,18 +395,36 @@ void PhantomDevice::start_scheduler(ServoCallback tick, void* user) {
 }
 
 void PhantomDevice::stop_scheduler() noexcept {
-  if (!open_ || !servo_scheduled_) return;
-  stop_requested_.store(true, std::memory_order_release);
-  zero_force_now();
-  lib_->unschedule(servo_handle_);
-  drain_errors();
-  servo_scheduled_ = false;
-  tick_ = nullptr;
-  user_ = nullptr;
+  if (!open_) return;
+  if (t_in_hd_callback) {
+    // The servo callback sees this, writes zero and returns HD_CALLBACK_DONE.
+    stop_requested_.store(true, std::memory_order_release);
+    command_N_.setZero();
+    return;
+  }
+  if (servo_scheduled_) {
+    stop_requested_.store(true, std::memory_order_release);
+    zero_force_now();
+    lib_->unschedule(servo_handle_);
+    drain_errors();
+    servo_scheduled_ = false;
+    tick_ = nullptr;
+    user_ = nullptr;
+  }
+  if (close_pending_) close();
 }
 
 void PhantomDevice::close() noexcept {
   if (!open_) return;
+  if (t_in_hd_callback) {
+    // Zero force and forces off now; the rest from the next outside call
+    // (stop_scheduler(), close() or the destructor).
+    disable_forces();
+    stop_scheduler();
+    close_pending_ = true;
+    return;
+  }
+  close_pending_ = false;
   stop_scheduler();
   disable_forces();
   if (hd_scheduler_running_) {

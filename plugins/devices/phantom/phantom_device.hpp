@@ -95,6 +95,7 @@ class PhantomDevice final : public Device {
   bool open_ = false;
   bool hd_scheduler_running_ = false;
   bool servo_scheduled_ = false;
+  bool close_pending_ = false;  // close() was called from inside an HD callback
   int calibration_updates_ = 0;
   hd::HDenum calibration_status_ = 0;  // written by calibration_status_callback
 

@@ -64,13 +64,17 @@ void HandOperator::begin_sample(double t_s, double dt_s, const Eigen::Vector3d& 
 }
 
 Eigen::Vector3d HandOperator::held_force(double t_s, double h_s, const Eigen::Vector3d& x,
-                                         const Eigen::Vector3d&) noexcept {
+                                         const Eigen::Vector3d& v) noexcept {
+  // Springs act on positions predicted at mid-piece (x + v h/2): second
+  // order in h, where holding the start value would be first order.
   script_.evaluate(t_s + 0.5 * h_s, x_ref_, v_ref_);
+  const Eigen::Vector3d x_mid = x + (0.5 * h_s) * v;
   if (p_.rigid) {
     x_hand_ = x;
-    return p_.stiffness_N_per_m * (x_ref_ - x) + p_.damping_N_s_per_m * v_ref_ + disturbance_;
+    return p_.stiffness_N_per_m * (x_ref_ - x_mid) + p_.damping_N_s_per_m * v_ref_ + disturbance_;
   }
-  return p_.grip_stiffness_N_per_m * (x_hand_ - x) + p_.grip_damping_N_s_per_m * v_hand_;
+  const Eigen::Vector3d hand_mid = x_hand_ + (0.5 * h_s) * v_hand_;
+  return p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * v_hand_;
 }
 
 void HandOperator::step(double, double h_s, const Eigen::Vector3d& x, const Eigen::Vector3d& v) noexcept {
@@ -78,8 +82,10 @@ void HandOperator::step(double, double h_s, const Eigen::Vector3d& x, const Eige
   // The hand body under its arm spring-damper, the grip and the
   // disturbances; viscous terms on v_hand are solved exactly, the rest held.
   if (hand_axis_.step_s() != h_s) hand_axis_.set_step(h_s);
-  const Eigen::Vector3d f = p_.stiffness_N_per_m * (x_ref_ - x_hand_) + p_.damping_N_s_per_m * v_ref_ -
-                            p_.grip_stiffness_N_per_m * (x_hand_ - x) + p_.grip_damping_N_s_per_m * v +
+  const Eigen::Vector3d hand_mid = x_hand_ + (0.5 * h_s) * v_hand_;
+  const Eigen::Vector3d x_mid = x + (0.5 * h_s) * v;
+  const Eigen::Vector3d f = p_.stiffness_N_per_m * (x_ref_ - hand_mid) + p_.damping_N_s_per_m * v_ref_ -
+                            p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * v +
                             disturbance_;
   for (int i = 0; i < 3; ++i) {
     AxisState s{x_hand_[i], v_hand_[i]};

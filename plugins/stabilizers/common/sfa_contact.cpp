@@ -37,6 +37,11 @@ double SfaContact::step(const SfaParameters& p, double e_m, double k_de) noexcep
     if (peak_e_ > 0.0) {
       kd_ = peak_f_ / peak_e_;
       kd_known_ = true;
+    } else if (peak_f_ > 0.0) {
+      // Pushing while outside the original boundary (extended SFA's shifted
+      // boundary): stiffer than any k_de, so the offset must come down.
+      kd_ = std::numeric_limits<double>::infinity();
+      kd_known_ = true;
     }
     if (phase_ == SfaPhase::first_press) {
       // Continue the force: the releasing line k_v*e + dO passes through

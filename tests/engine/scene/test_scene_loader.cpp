@@ -131,6 +131,12 @@ const BadScene kBadScenes[] = {
      "{F}: objects.0.file: cannot find mesh file \"meshes/none.obj\" (looked for {D}/meshes/none.obj)"},
     {"mesh of an unknown format", R"({"objects": [{"shape": "mesh", "file": "meshes/tetra.ply", "material": {"stiffness": 1}}]})", {},
      "{F}: objects.0.file: expected an OBJ or STL file (.obj, .stl), found \"meshes/tetra.ply\""},
+    {"mesh scale that is a force", R"({"objects": [{"shape": "mesh", "file": "meshes/tetra.obj", "scale": "2 N", "material": {"stiffness": 1}}]})", {},
+     "{F}: objects.0.scale: expected a scale > 0 (a number, or the length of one file unit such as "
+     "\"1 mm\"), found \"2 N\""},
+    {"negative mesh scale", R"({"objects": [{"shape": "mesh", "file": "meshes/tetra.obj", "scale": -1, "material": {"stiffness": 1}}]})", {},
+     "{F}: objects.0.scale: expected a scale > 0 (a number, or the length of one file unit such as "
+     "\"1 mm\"), found -1"},
     {"zero normal", R"({"objects": [{"shape": "plane", "normal": [0, 0, 0], "material": {"stiffness": 1}}]})", {},
      "{F}: objects.0.normal: expected a non-zero direction, found an array [0,0,0]"},
     {"box size with two values", R"({"objects": [{"shape": "box", "size": [0.1, 0.2], "material": {"stiffness": 1}}]})", {},
@@ -319,9 +325,30 @@ TEST_CASE("defaults: duration, seed, name, no operator", "[scene]") {
   CHECK(scene.operator_spec.is_null());
   CHECK(scene.plugin_paths.empty());
   CHECK(scene.objects[0].position_m == Eigen::Vector3d::Zero());
+
+  document["seed"] = 7;  // a signed integer, as C++ code builds it
+  CHECK(haptic::parse_scene(document, inline_file()).seed == 7);
 }
 
-TEST_CASE("--set overrides numbers, unit strings and array elements", "[scene][override]") {
+TEST_CASE("mesh scale takes a number or the length of one file unit", "[scene]") {
+  json document = base_scene();
+  document["objects"][0] = json::parse(
+      R"({"shape": "mesh", "file": "meshes/tetra.obj", "material": {"stiffness": 1}})");
+  for (const auto& [scale, expected] : {std::pair{json(0.5), 0.5}, std::pair{json("1 mm"), 0.001},
+                                        std::pair{json("2 cm"), 0.02}, std::pair{json("50 %"), 0.5}}) {
+    document["objects"][0]["scale"] = scale;
+    CHECK(haptic::parse_scene(document, inline_file()).objects[0].mesh_scale == Approx(expected));
+  }
+}
+
+TEST_CASE("an override of device.profile to null drops the profile", "[scene][override]") {
+  const std::vector<std::string> overrides{"device.profile=null"};
+  const haptic::Scene scene = haptic::load_scene(fixtures() / "complete.json", overrides);
+  CHECK_FALSE(scene.device.config.contains("model"));
+  CHECK(scene.device.config == json{{"damping", "0.5 N*s/m"}});
+}
+
+TEST_CASE("overrides set numbers, unit strings and array elements", "[scene][override]") {
   json document = base_scene();
   document["device"]["profile"] = "loader_device";
   const std::vector<std::string> overrides{
@@ -346,7 +373,7 @@ TEST_CASE("--set overrides numbers, unit strings and array elements", "[scene][o
   CHECK(scene.resolved["objects"][0]["material"]["stiffness"] == "5 N/mm");
 }
 
-TEST_CASE("--set device.profile picks the profile before the merge", "[scene][override]") {
+TEST_CASE("an override of device.profile picks the profile before the merge", "[scene][override]") {
   json document = base_scene();
   const std::string profile = (profiles() / "loader_device.json").string();
   const std::vector<std::string> overrides{"device.damping=3", "device.profile=" + profile};

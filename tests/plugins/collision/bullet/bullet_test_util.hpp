@@ -27,3 +27,65 @@ inline std::size_t approach(CollisionBackend& b, const Eigen::Vector3d& from, co
 }
 
 }  // namespace haptic::test::bullet
+
+#include <cmath>
+
+#include "mesh_loader.hpp"
+#include "mesh_shape.hpp"
+#include "pose.hpp"
+
+namespace haptic::test::bullet {
+
+// UV sphere like CHAI3D's cCreateSphere: (stacks + 1) x (slices + 1) grid,
+// two triangles per cell (degenerate at the poles).
+inline plugins::bullet::MeshData uv_sphere(double radius, int slices, int stacks) {
+  plugins::bullet::MeshData m;
+  for (int i = 0; i <= stacks; ++i) {
+    const double th = M_PI * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double ph = 2.0 * M_PI * j / slices;
+      m.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::cos(th),
+                              -radius * std::sin(th) * std::sin(ph));
+    }
+  }
+  const int row = slices + 1;
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const int a = i * row + j, b = a + 1, c = a + row, d = c + 1;
+      m.triangles.push_back({a, c, d});
+      m.triangles.push_back({a, d, b});
+    }
+  return m;
+}
+
+// A flat square sheet in the plane y = 0, side `size`, n x n cells.
+inline plugins::bullet::MeshData grid(double size, int n) {
+  plugins::bullet::MeshData m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) m.vertices.emplace_back(size * (double(j) / n - 0.5), 0.0, size * (double(i) / n - 0.5));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      m.triangles.push_back({a, c, d});
+      m.triangles.push_back({a, d, b});
+    }
+  return m;
+}
+
+// A backend over meshes built in memory (file loading is tested apart).
+inline std::unique_ptr<plugins::bullet::GodObjectBackend> make_mesh_backend(
+    const plugins::bullet::MeshData& mesh, double stiffness, bool bullet_tree = false) {
+  std::vector<std::unique_ptr<plugins::bullet::Shape>> shapes;
+  shapes.push_back(std::make_unique<plugins::bullet::MeshShape>(plugins::bullet::Pose{}, mesh, 1.0, bullet_tree));
+  return std::make_unique<plugins::bullet::GodObjectBackend>(std::move(shapes),
+                                                             std::vector<Material>{Material{stiffness, 0.0, 0.0}});
+}
+
+// Total force a stiffness-only renderer would command: sum of k d n.
+inline Eigen::Vector3d spring_force(std::span<const Contact> contacts) {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const auto& c : contacts) f += c.material.stiffness_N_per_m * c.depth_m * c.normal_world;
+  return f;
+}
+
+}  // namespace haptic::test::bullet

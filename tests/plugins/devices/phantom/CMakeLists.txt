@@ -1,16 +1,22 @@
 # The stand-in libHD.so: the project's own code, no OpenHaptics needed.
 set(_standin_sources standin_hd/standin_device.cpp standin_hd/standin_api.cpp
                      standin_hd/standin_hooks.cpp)
+# It can be backed by a haptic::Device (the simulated device): it calls its
+# virtual functions only, so it needs the engine's headers, not the library.
+function(haptic_standin_target target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/standin_hd
+    ${PROJECT_SOURCE_DIR}/engine/include)
+  target_link_libraries(${target} PRIVATE pthread Eigen3::Eigen Boost::headers)
+endfunction()
 add_library(haptic_standin_hd SHARED ${_standin_sources})
-target_include_directories(haptic_standin_hd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/standin_hd)
-target_link_libraries(haptic_standin_hd PRIVATE pthread)
+haptic_standin_target(haptic_standin_hd)
 set_target_properties(haptic_standin_hd PROPERTIES OUTPUT_NAME HD
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin")
 
 # The same without hdUpdateCalibration: the plugin must name the missing symbol.
 add_library(haptic_standin_hd_broken SHARED ${_standin_sources})
 target_compile_definitions(haptic_standin_hd_broken PRIVATE STANDIN_OMIT_UPDATE_CALIBRATION)
-target_link_libraries(haptic_standin_hd_broken PRIVATE pthread)
+haptic_standin_target(haptic_standin_hd_broken)
 set_target_properties(haptic_standin_hd_broken PROPERTIES OUTPUT_NAME HD
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin_broken")
 
@@ -21,13 +27,14 @@ set_target_properties(haptic_standin_phantomio PROPERTIES OUTPUT_NAME PhantomIOL
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin_phantomio")
 add_library(haptic_standin_hd_needs_io SHARED ${_standin_sources})
 target_compile_definitions(haptic_standin_hd_needs_io PRIVATE STANDIN_NEEDS_PHANTOMIO)
-target_link_libraries(haptic_standin_hd_needs_io PRIVATE pthread haptic_standin_phantomio)
+haptic_standin_target(haptic_standin_hd_needs_io)
+target_link_libraries(haptic_standin_hd_needs_io PRIVATE haptic_standin_phantomio)
 set_target_properties(haptic_standin_hd_needs_io PROPERTIES OUTPUT_NAME HD SKIP_BUILD_RPATH ON
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin_needs_io")
 
 haptic_add_test(NAME test_device_phantom
   SOURCES test_phantom_open.cpp test_phantom_servo.cpp test_phantom_faults.cpp
-          test_phantom_library.cpp
+          test_phantom_library.cpp test_phantom_flat_wall.cpp
   LIBRARIES haptic_device_phantom_static
   DEPENDS haptic_standin_hd haptic_standin_hd_broken haptic_standin_hd_needs_io)
 target_include_directories(test_device_phantom PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/standin_hd)

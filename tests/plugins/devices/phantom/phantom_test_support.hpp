@@ -34,6 +34,7 @@ struct Standin {
   STANDIN_HOOK(standin_freeze);
   STANDIN_HOOK(standin_set_free_running);
   STANDIN_HOOK(standin_hold_until_servo);
+  STANDIN_HOOK(standin_attach_device);
   STANDIN_HOOK(standin_output_force);
   STANDIN_HOOK(standin_commanded_force);
   STANDIN_HOOK(standin_position);

@@ -39,7 +39,7 @@ FaultRun run_until_fault(Standin& s, PhantomDevice& device, unsigned code) {
 
 }  // namespace
 
-TEST_CASE("HD_COMM_ERROR mid-run zeroes the force and names the error", "[phantom]") {
+TEST_CASE("phantom: HD_COMM_ERROR mid-run zeroes the force and names the error", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -63,7 +63,7 @@ TEST_CASE("HD_COMM_ERROR mid-run zeroes the force and names the error", "[phanto
   CHECK(s.standin_device_open() == 0);
 }
 
-TEST_CASE("HD_EXCEEDED_MAX_FORCE mid-run zeroes the force and names the error", "[phantom]") {
+TEST_CASE("phantom: HD_EXCEEDED_MAX_FORCE mid-run zeroes the force and names the error", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -80,7 +80,7 @@ TEST_CASE("HD_EXCEEDED_MAX_FORCE mid-run zeroes the force and names the error", 
   CHECK_FALSE(device.write(f));
 }
 
-TEST_CASE("HD_EXCEEDED_MAX_VELOCITY and unknown codes are reported too", "[phantom]") {
+TEST_CASE("phantom: HD_EXCEEDED_MAX_VELOCITY and unknown codes are reported too", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -97,7 +97,7 @@ TEST_CASE("HD_EXCEEDED_MAX_VELOCITY and unknown codes are reported too", "[phant
   CHECK(s.output_force().norm() == 0.0);
 }
 
-TEST_CASE("a non-finite force command zeroes the force and stops", "[phantom]") {
+TEST_CASE("phantom: a non-finite force command zeroes the force and stops", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);

@@ -14,7 +14,7 @@ using namespace haptic;
 using namespace haptic::test::phantom;
 using Catch::Matchers::Contains;
 
-TEST_CASE("a missing libHD.so names the library, the search and what to install", "[phantom]") {
+TEST_CASE("phantom: a missing libHD.so names the library, the search and what to install", "[phantom]") {
   const ScopedEnv env("HAPTIC_HD_LIBRARY", nullptr);
   auto config = settings();
   // A process that already loaded some libHD.so (the stand-in, when all
@@ -36,7 +36,7 @@ TEST_CASE("a missing libHD.so names the library, the search and what to install"
   }
 }
 
-TEST_CASE("HAPTIC_HD_LIBRARY wins over the scene's library path", "[phantom]") {
+TEST_CASE("phantom: HAPTIC_HD_LIBRARY wins over the scene's library path", "[phantom]") {
   auto& s = fresh_standin();
   SECTION("a wrong environment path fails even with a good scene path") {
     const ScopedEnv env("HAPTIC_HD_LIBRARY", "/nonexistent/openhaptics/libHD.so");
@@ -67,7 +67,7 @@ TEST_CASE("HAPTIC_HD_LIBRARY wins over the scene's library path", "[phantom]") {
   }
 }
 
-TEST_CASE("a libHD.so without a function the plugin needs names the function", "[phantom]") {
+TEST_CASE("phantom: a libHD.so without a function the plugin needs names the function", "[phantom]") {
   const ScopedEnv env("HAPTIC_HD_LIBRARY", HAPTIC_STANDIN_HD_BROKEN);
   PhantomDevice device(settings());
   try {
@@ -79,7 +79,7 @@ TEST_CASE("a libHD.so without a function the plugin needs names the function", "
   }
 }
 
-TEST_CASE("a libHD.so whose driver library is missing names that library", "[phantom]") {
+TEST_CASE("phantom: a libHD.so whose driver library is missing names that library", "[phantom]") {
   const ScopedEnv env("HAPTIC_HD_LIBRARY", HAPTIC_STANDIN_HD_NEEDS_IO);
   PhantomDevice device(settings());
   try {

@@ -13,7 +13,7 @@ using namespace haptic;
 using namespace haptic::test::phantom;
 using Catch::Matchers::Contains;
 
-TEST_CASE("phantom plugin loads through the registry by name", "[phantom]") {
+TEST_CASE("phantom: the plugin loads through the registry by name", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   const PluginInfo& info = haptic::test::registry().get(PluginKind::device, "phantom");
@@ -42,7 +42,7 @@ TEST_CASE("phantom plugin loads through the registry by name", "[phantom]") {
   CHECK_THROWS_AS(haptic::test::registry().create_device(section, context), SceneError);
 }
 
-TEST_CASE("opening reads the model and nominal limits; the lower max force wins", "[phantom]") {
+TEST_CASE("phantom: opening reads the model and nominal limits, and the lower max force wins", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   {
@@ -78,7 +78,7 @@ TEST_CASE("opening reads the model and nominal limits; the lower max force wins"
   }
 }
 
-TEST_CASE("an unknown device name says which name and where to configure it", "[phantom]") {
+TEST_CASE("phantom: an unknown device name says which name and where to configure it", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   auto config = settings();
@@ -97,7 +97,7 @@ TEST_CASE("an unknown device name says which name and where to configure it", "[
   CHECK(s.standin_device_open() == 1);
 }
 
-TEST_CASE("a refused servo rate falls back to 1 kHz and says so", "[phantom]") {
+TEST_CASE("phantom: a refused servo rate falls back to 1 kHz and says so", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   SECTION("HD_INVALID_VALUE for an unsupported rate") {
@@ -131,7 +131,7 @@ TEST_CASE("a refused servo rate falls back to 1 kHz and says so", "[phantom]") {
   }
 }
 
-TEST_CASE("a calibration that needs an update is updated automatically", "[phantom]") {
+TEST_CASE("phantom: a calibration that needs an update is updated automatically", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_set_calibration_styles(HD_CALIBRATION_ENCODER_RESET | HD_CALIBRATION_AUTO);
@@ -143,7 +143,7 @@ TEST_CASE("a calibration that needs an update is updated automatically", "[phant
   CHECK(s.standin_device_open() == 1);
 }
 
-TEST_CASE("a calibration that needs manual input fails with what to do", "[phantom]") {
+TEST_CASE("phantom: a calibration that needs manual input fails with what to do", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   SECTION("inkwell") {
@@ -166,7 +166,7 @@ TEST_CASE("a calibration that needs manual input fails with what to do", "[phant
   CHECK(s.standin_calibration_updates() == 0);
 }
 
-TEST_CASE("the error table covers every HD error code with its vendor value", "[phantom]") {
+TEST_CASE("phantom: the error table covers every HD error code with its vendor value", "[phantom]") {
 #define CODE(name) {#name, name}
   const std::map<std::string, unsigned> vendor{
       CODE(HD_INVALID_ENUM),        CODE(HD_INVALID_VALUE),

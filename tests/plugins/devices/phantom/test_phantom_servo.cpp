@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include "alloc_counter.hpp"
 #include "haptic/errors.hpp"
 // Last: it #defines the HD names.
 #include "phantom_test_support.hpp"
@@ -11,7 +12,7 @@
 using namespace haptic;
 using namespace haptic::test::phantom;
 
-TEST_CASE("positions and velocities convert from mm to m; forces stay in N", "[phantom]") {
+TEST_CASE("phantom: positions and velocities convert from mm to m, forces stay in N", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -46,7 +47,7 @@ TEST_CASE("positions and velocities convert from mm to m; forces stay in N", "[p
   CHECK(s.output_force().norm() == 0.0);
 }
 
-TEST_CASE("the commanded force reaches the motors in N while the servo runs", "[phantom]") {
+TEST_CASE("phantom: the commanded force reaches the motors in N while the servo runs", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -67,7 +68,7 @@ TEST_CASE("the commanded force reaches the motors in N while the servo runs", "[
   CHECK(s.output_force().norm() == 0.0);
 }
 
-TEST_CASE("forces above the lower of profile and HD maximum are clamped by the plugin", "[phantom]") {
+TEST_CASE("phantom: forces above the lower of profile and HD maximum are clamped by the plugin", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -89,7 +90,7 @@ TEST_CASE("forces above the lower of profile and HD maximum are clamped by the p
   CHECK(device.last_error().empty());
 }
 
-TEST_CASE("the HD scheduler drives ticks at the set rate, at maximum priority", "[phantom]") {
+TEST_CASE("phantom: the HD scheduler drives ticks at the set rate, at maximum priority", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -122,7 +123,7 @@ TEST_CASE("the HD scheduler drives ticks at the set rate, at maximum priority", 
   }
 }
 
-TEST_CASE("a tick that returns false ends the callback with zero force", "[phantom]") {
+TEST_CASE("phantom: a tick that returns false ends the callback with zero force", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   s.standin_freeze(1);
@@ -142,7 +143,7 @@ TEST_CASE("a tick that returns false ends the callback with zero force", "[phant
   CHECK(s.standin_device_open() == 0);
 }
 
-TEST_CASE("the tip moves under the simulated dynamics as the servo pushes it", "[phantom]") {
+TEST_CASE("phantom: the tip moves under the simulated dynamics as the servo pushes it", "[phantom]") {
   auto& s = fresh_standin();
   const auto env = use_standin();
   // m = 0.1 kg, no damping, 1 N along x: x(t) = t^2 / 0.2 (semi-implicit Euler
@@ -166,4 +167,29 @@ TEST_CASE("the tip moves under the simulated dynamics as the servo pushes it", "
   const double t = probe.last.time_s;
   CHECK(probe.last.position_m.x() - x0 == Approx(t * t / 0.2).epsilon(0.03));
   CHECK(probe.last.velocity_m_per_s.x() == Approx(t / 0.1).epsilon(0.03));
+}
+
+TEST_CASE("phantom: the servo callback does not allocate", "[phantom]") {
+  auto& s = fresh_standin();
+  const auto env = use_standin();
+  const double push[3] = {0.0, -1.0, 0.0};
+  s.standin_set_dynamics(0.1, 1.0, push);  // the tip moves: every path is live
+  PhantomDevice device(settings());
+  device.open();
+  device.enable_forces();
+  Probe probe;
+  probe.device = &device;
+  probe.force = Eigen::Vector3d(0.0, 0.5, 0.0);
+  device.start_scheduler(&Probe::tick, &probe);
+  REQUIRE(wait_until([&] { return probe.ticks.load() >= 20; }));  // past any first-use setup
+  // The count covers every thread: here only the HD scheduler thread runs
+  // (this one sleeps), through the stand-in, the plugin and the probe.
+  const long ticks_before = probe.ticks.load();
+  const haptic::test::AllocationScope scope;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::size_t allocations = scope.allocations();
+  const long ticks = probe.ticks.load() - ticks_before;
+  device.stop_scheduler();
+  CHECK(ticks >= 30);
+  CHECK(allocations == 0);
 }

@@ -151,7 +151,7 @@ TEST_CASE("device: energy balance holds with every operator", "[simulated][devic
   }
 }
 
-TEST_CASE("device: same seed, bit-identical signals; another seed differs", "[simulated][device]") {
+TEST_CASE("device: same seed gives bit-identical signals, another seed differs", "[simulated][device]") {
   const nlohmann::json op = {{"type", "hand"}, {"noise", "0.2 N"}, {"tremor_amplitude", "0.05 N"},
                              {"script", {{{"type", "press"}, {"force", "1 N"}}, {{"type", "hold"}, {"duration", "1 s"}}}}};
   auto run = [&](std::uint64_t seed) {

@@ -53,7 +53,7 @@ TEST_CASE("stability: sustained buzz above the limit is unstable, counts-level d
   CHECK_THAT(buzz.reason, Catch::Contains("sustained"));
   const auto dither = classify(make(1.2 * q, 0.0, 40.0, q), q);
   CHECK(dither.verdict == StabilityVerdict::stable);
-  CHECK(dither.peak_to_peak_counts <= 3.0);
+  CHECK(dither.peak_to_peak_counts < 4.0);  // 1.2 q about -66.7 counts spans 4 levels
 }
 
 TEST_CASE("stability: slow operator drift is not oscillation", "[bench][stability]") {

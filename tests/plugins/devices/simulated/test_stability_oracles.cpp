@@ -69,7 +69,10 @@ TEST_CASE("oracle 3: the ZOH spring returns K A^2 (1 - cos wT)/(2T) per unit tim
   struct Case {
     double K, f, A, b;
   };
-  const Case cases[] = {{1000.0, 10.0, 1e-3, 0.5}, {5000.0, 25.0, 0.5e-3, 0.5}, {800.0, 4.0, 2e-3, 2.0}};
+  const Case cases[] = {{900.0, 10.0, 1e-3, 0.5},
+                        {1100.0, 10.0, 1e-3, 0.5},
+                        {5000.0, 25.0, 0.5e-3, 0.5},
+                        {800.0, 4.0, 2e-3, 2.0}};
   for (const auto& c : cases) {
     const double T = 1e-3, w = 2 * std::numbers::pi * c.f, period = 1.0 / c.f;
     nlohmann::json section = {{"model", "oracle"}, {"mass", 0.075},       {"damping", c.b},
@@ -89,7 +92,8 @@ TEST_CASE("oracle 3: the ZOH spring returns K A^2 (1 - cos wT)/(2T) per unit tim
                 << expected << ", damper " << d->energy().damping_J / periods);
     CHECK(generated == Approx(expected).epsilon(0.01));
     CHECK(d->energy().damping_J / periods == Approx(damper).epsilon(0.01));
-    // Net: the device's damping wins exactly when K < 2 b / T (for small wT).
+    // Net: the device's damping wins when K < 2 b / T (exactly: below
+    // 2 b / T * (wT)^2 / (2 (1 - cos wT)), a hair above it).
     CHECK((damper > generated) == (c.K < 2 * c.b / T));
   }
 }
@@ -98,9 +102,11 @@ namespace {
 StabilityResult hand_on_wall(double K, double& hold_start) {
   auto section = load_profile("phantom_premium_1_5");
   section["initial_position"] = {"0 mm", "5 mm", "0 mm"};
-  // A light grasp: the defaults (docs/operators.md).
+  // A light grasp (the defaults, docs/operators.md) reaching the floor at
+  // 50 mm/s: enough of a contact transient to start the buzz that the
+  // device's friction (0.04 N) would absorb below about 0.1 mm.
   const nlohmann::json op = {{"type", "hand"},
-                             {"script", {{{"type", "approach"}, {"distance", "5 mm"}, {"speed", "20 mm/s"}},
+                             {"script", {{{"type", "approach"}, {"distance", "5 mm"}, {"speed", "50 mm/s"}},
                                          {{"type", "press"}, {"force", "1 N"}, {"speed", "10 mm/s"}},
                                          {{"type", "hold"}, {"duration", "3 s"}}}}};
   auto d = make_device(section, op, 3);
@@ -122,3 +128,4 @@ TEST_CASE("seed §V-B: a lightly held hand buzzes on a 5 N/mm wall and is stable
   INFO("5 N/mm: " << hard.reason);
   CHECK(hard.verdict == StabilityVerdict::unstable);
 }
+

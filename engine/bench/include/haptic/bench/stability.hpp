@@ -4,9 +4,10 @@
 // Definition (docs/metrics.md, "Stability"):
 //  1. The hold window [t_begin, t_end] is cut into consecutive blocks of
 //     block_s (at least 3 blocks; shorter windows use a third of their length).
-//  2. In each block the position along the contact normal is detrended by a
-//     least-squares line; the block's envelope e_k is the peak-to-peak of the
-//     residual (m). The operator's slow drift is removed, oscillation stays.
+//  2. In each block the position along the contact normal is detrended by
+//     the line through the means of the block's two halves; the block's
+//     envelope e_k is the peak-to-peak of the residual (m). The operator's
+//     slow drift is removed, oscillation stays.
 //  3. E_first, E_last: mean envelope of the first and of the last third of the
 //     blocks; growth = max(E_last, floor) / max(E_first, floor), with
 //     floor = max(noise_floor_counts * q, noise_floor_m).

@@ -75,7 +75,7 @@ void hdBeginFrame(HHD hHD) {
     d.push_error(HD_ILLEGAL_BEGIN);
     return;
   }
-  ++d.frame_depth;  // frames nest; the outermost end commits
+  if (d.frame_depth++ == 0) d.sample_backend();  // frames nest; the outermost end commits
 }
 
 void hdEndFrame(HHD hHD) {
@@ -263,7 +263,10 @@ void hdScheduleSynchronous(HDSchedulerCallback pCallback, void* pUserData, HDush
     return;
   }
   bool done = false;
-  d.callbacks.push_back({d.next_handle++, pCallback, pUserData, nPriority, true, &done});
+  if (!d.add_callback({d.next_handle++, pCallback, pUserData, nPriority, true, &done})) {
+    d.push_error(HD_SCHEDULER_FULL);
+    return;
+  }
   d.sync_done.wait(lock, [&] { return done; });
 }
 
@@ -271,12 +274,11 @@ HDSchedulerHandle hdScheduleAsynchronous(HDSchedulerCallback pCallback, void* pU
                                          HDushort nPriority) {
   auto& d = dev();
   std::lock_guard lock(d.mutex);
-  if (d.callbacks.size() >= 32) {
+  const HDSchedulerHandle h = d.next_handle++;
+  if (!d.add_callback({h, pCallback, pUserData, nPriority, false, nullptr})) {
     d.push_error(HD_SCHEDULER_FULL);
     return 0;
   }
-  const HDSchedulerHandle h = d.next_handle++;
-  d.callbacks.push_back({h, pCallback, pUserData, nPriority, false, nullptr});
   d.last_priority = nPriority;
   return h;
 }

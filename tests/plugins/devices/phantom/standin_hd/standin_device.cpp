@@ -30,6 +30,7 @@ void StandinDevice::reset() {
   damping_N_s_per_m = 1.0;
   external_N = {0, 0, 0};
   frozen = false;
+  backend = nullptr;
   hold_until_servo = false;
   free_running = false;
   buttons = 0;
@@ -50,11 +51,21 @@ void StandinDevice::reset() {
   frames = 0;
   rate_hz = 1000;
   callbacks.clear();
+  callbacks.reserve(kMaxCallbacks);  // no allocation in the scheduler's ticks
   // Above 2^32 on purpose: a driver that keeps the handle in 32 bits
   // unschedules the wrong callback (or none).
   next_handle = 0x100000000UL + 7;
   last_priority = 0;
   ticks = 0;
+}
+
+bool StandinDevice::add_callback(const Callback& c) {
+  if (callbacks.size() >= kMaxCallbacks) return false;
+  // After every callback of the same or higher priority: stable order.
+  auto at = std::find_if(callbacks.begin(), callbacks.end(),
+                         [&](const Callback& x) { return x.priority < c.priority; });
+  callbacks.insert(at, c);
+  return true;
 }
 
 void StandinDevice::push_error(HDerror code, int internal) {
@@ -94,7 +105,23 @@ void StandinDevice::end_frame_commit() {
   output_N = force_output ? f : std::array<double, 3>{0, 0, 0};
 }
 
+void StandinDevice::sample_backend() {
+  if (!backend) return;
+  haptic::DeviceState st;
+  backend->read(st);
+  for (int i = 0; i < 3; ++i) {
+    position_m[i] = st.position_m[i];
+    velocity_m_per_s[i] = st.velocity_m_per_s[i];
+  }
+}
+
 void StandinDevice::step(double dt_s) {
+  if (backend) {
+    // Once per tick, so a delay line in the backend sees one sample per period.
+    backend->write(Eigen::Vector3d(output_N[0], output_N[1], output_N[2]));
+    backend->advance(dt_s);
+    return;
+  }
   if (frozen) return;
   for (int i = 0; i < 3; ++i) {
     // Semi-implicit Euler: velocity first, then position with the new velocity.
@@ -127,12 +154,13 @@ void StandinDevice::stop_scheduler() {
 void StandinDevice::tick() {
   std::lock_guard lock(mutex);
   ticks.fetch_add(1);
-  // Highest priority first; stable so equal priorities run in schedule order.
-  std::stable_sort(callbacks.begin(), callbacks.end(),
-                   [](const Callback& a, const Callback& b) { return a.priority > b.priority; });
-  std::vector<Callback> pending = callbacks;
-  for (const Callback& c : pending) {
-    // A callback may have been unscheduled by an earlier one.
+  // A snapshot, without allocating (callbacks may unschedule each other);
+  // `callbacks` is kept sorted by priority, highest first (see add_callback).
+  std::array<Callback, kMaxCallbacks> pending;
+  const std::size_t n = std::min(callbacks.size(), pending.size());
+  std::copy_n(callbacks.begin(), n, pending.begin());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Callback& c = pending[i];
     auto it = std::find_if(callbacks.begin(), callbacks.end(),
                            [&](const Callback& x) { return x.handle == c.handle; });
     if (it == callbacks.end()) continue;

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "haptic/device.hpp"
 #include "standin_hd.h"
 
 namespace standin {
@@ -27,17 +28,21 @@ struct Callback {
   bool* done;  // synchronous: set when the callback returned HD_CALLBACK_DONE
 };
 
+inline constexpr std::size_t kMaxCallbacks = 32;  // then HD_SCHEDULER_FULL
+
 class StandinDevice {
  public:
   static StandinDevice& instance();
 
   void reset();  // stops the scheduler; call without holding `mutex`
+  bool add_callback(const Callback& c);  // false when full
   void push_error(HDerror code, int internal = 0);
   HDErrorInfo pop_error();
   void start_scheduler();
   void stop_scheduler();  // call without holding `mutex`
   void end_frame_commit();
   void step(double dt_s);  // tip dynamics over one tick
+  void sample_backend();   // state from the backend (at a frame's begin)
 
   std::recursive_mutex mutex;
   std::condition_variable_any sync_done;
@@ -53,6 +58,10 @@ class StandinDevice {
   double mass_kg = 0, damping_N_s_per_m = 0;
   std::array<double, 3> external_N{};
   bool frozen = false;
+  // When set, the tip is this device's (the simulated device plugin's):
+  // frames read its measured state, each tick writes it the output force
+  // and advances it one period. Not owned.
+  haptic::Device* backend = nullptr;
   bool hold_until_servo = false;  // no motion while no asynchronous callback is scheduled
   bool free_running = false;
   int buttons = 0;

@@ -150,6 +150,9 @@ STANDIN_API void standin_set_dynamics(double mass_kg, double damping_N_s_per_m,
 STANDIN_API void standin_set_state(const double position_mm[3], const double velocity_mm_s[3]);
 STANDIN_API void standin_set_buttons(int buttons);
 STANDIN_API void standin_freeze(int frozen); /* 1: the tip does not move */
+/* Back the tip with a haptic::Device* (the simulated device plugin's, open
+ * and with forces enabled); null: the stand-in's own mass-damper. */
+STANDIN_API void standin_attach_device(void* haptic_device);
 /* 1: the tip stays put until an asynchronous (servo) callback is scheduled,
  * so the ticks open() spends calibrating do not move it. */
 STANDIN_API void standin_hold_until_servo(int hold);

@@ -76,6 +76,12 @@ void standin_freeze(int frozen) {
   dev().frozen = frozen != 0;
 }
 
+void standin_attach_device(void* device) {
+  std::lock_guard lock(dev().mutex);
+  dev().backend = static_cast<haptic::Device*>(device);
+  dev().sample_backend();
+}
+
 void standin_hold_until_servo(int hold) {
   std::lock_guard lock(dev().mutex);
   dev().hold_until_servo = hold != 0;

@@ -1,0 +1,291 @@
+#include "haptic/bench/bench_runner.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <thread>
+
+#include "haptic/bench/progress_bar.hpp"
+#include "haptic/bench/stabilizer_swap.hpp"
+#include "haptic/engine.hpp"
+#include "haptic/errors.hpp"
+
+namespace haptic::bench {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+int signal_index(const std::vector<std::string>& names, const char* name) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+MetricsContext metrics_context(const Scene& scene) {
+  MetricsContext c;
+  for (const auto& o : scene.objects) {
+    c.desired_stiffness.push_back(o.material.stiffness_N_per_m);
+    c.object_names.push_back(o.name);
+  }
+  const auto& op = scene.operator_spec;
+  if (op.is_object() && op.contains("script") && op["script"].is_array()) {
+    const auto& script = op["script"];
+    for (std::size_t k = 0; k < script.size(); ++k)
+      if (script[k].is_object() && script[k].value("type", "") == "hold") c.hold_segments.insert(static_cast<int>(k));
+    c.hold_segments.insert(static_cast<int>(script.size()));  // after the script the reference holds still
+  }
+  return c;
+}
+
+}  // namespace
+
+BenchScene load_bench_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  BenchScene b;
+  b.file = file;
+  b.scene = load_scene(file, overrides);
+  const auto& doc = b.scene.resolved;
+  if (doc.contains("_bench") && doc["_bench"].is_object()) b.bench = doc["_bench"];
+  if (doc.contains("_claims") && doc["_claims"].is_array()) b.claims = doc["_claims"];
+  return b;
+}
+
+Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json& settings, SharedRegistry& shared,
+                    std::vector<std::string>* dropped) {
+  Scene s = base;
+  if (!std::isnan(run.stiffness))
+    for (auto& o : s.objects) o.material.stiffness_N_per_m = run.stiffness;
+  {
+    std::lock_guard lock(shared.mutex);
+    auto d = replace_stabilizer(s, run.stabilizer, shared.registry);
+    if (dropped) *dropped = std::move(d);
+  }
+  if (settings.is_object() && settings.contains(run.stabilizer))
+    for (const auto& [key, value] : settings[run.stabilizer].items()) s.stabilizer.config[key] = value;
+  s.seed = base.seed + static_cast<std::uint64_t>(run.seed_offset);
+  return s;
+}
+
+RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log, const MetricsOptions& mo,
+                    double duration_s) {
+  RunOutcome out;
+  std::unique_ptr<Engine> engine;
+  {
+    std::lock_guard lock(shared.mutex);
+    engine = Engine::from_scene(scene, shared.registry);
+  }
+  Device& device = engine->device();
+  const DeviceInfo info = device.info();
+  out.device_model = info.model;
+  const double T = 1.0 / info.rate_hz;
+  const double duration = duration_s > 0 ? duration_s : scene.duration_s;
+  const auto ticks = static_cast<std::size_t>(std::llround(duration * info.rate_hz));
+
+  ContactTrace& tr = out.trace;
+  tr.period_s = T;
+  tr.encoder_step_m = info.encoder_resolution_m;
+  tr.max_force_N = info.max_force_N;
+  tr.reserve(ticks);
+  const auto& names = device.signal_names();
+  std::vector<double> signals(names.size());
+  const int energy_at = signal_index(names, "energy_actuator_J");
+  const int segment_at = signal_index(names, "hand_segment");
+  std::vector<double> row;
+  if (record_log) {
+    out.recorder = std::make_unique<Recorder>(engine->record_columns(), ticks + 1);
+    row.resize(engine->record_columns().size());
+  }
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  bool have_plane = false;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitY(), point = Eigen::Vector3d::Zero();
+  int object = -1;
+  double work = 0, e_prev = nan, f_prev = 0;
+
+  engine->start();
+  for (std::size_t n = 0; n < ticks; ++n) {
+    if (!engine->tick(T)) break;
+    const TickRecord& r = engine->last();
+    const auto contacts = engine->contacts();
+    double e = nan;
+    if (!contacts.empty()) {
+      const Contact* deepest = &contacts[0];
+      for (const auto& c : contacts)
+        if (c.depth_m > deepest->depth_m) deepest = &c;
+      normal = deepest->normal_world;
+      point = deepest->point_world_m;
+      object = deepest->object;
+      e = deepest->depth_m;
+      have_plane = true;
+    } else if (have_plane) {
+      e = normal.dot(point - r.device.position_m);
+    }
+    const Eigen::Vector3d& F = r.applied_force_N;
+    const double f = have_plane ? normal.dot(F) : 0.0;
+    const bool touching = !contacts.empty() || F.squaredNorm() > 1e-18;
+    const bool saturated = (r.commanded_force_N - F).norm() > 1e-9 * (1.0 + F.norm()) ||
+                           (info.max_force_N > 0 && F.norm() >= info.max_force_N * (1.0 - 1e-9));
+    tr.push_back(r.time_s, e, f, touching, saturated, object);
+    tr.normal_x.push_back(normal.x());
+    tr.normal_y.push_back(normal.y());
+    tr.normal_z.push_back(normal.z());
+    tr.force_x_N.push_back(F.x());
+    tr.force_y_N.push_back(F.y());
+    tr.force_z_N.push_back(F.z());
+    tr.x_m.push_back(r.device.position_m.x());
+    tr.y_m.push_back(r.device.position_m.y());
+    tr.z_m.push_back(r.device.position_m.z());
+    if (energy_at >= 0 || segment_at >= 0) device.read_signals(signals);
+    if (energy_at >= 0) {
+      tr.actuator_energy_J.push_back(signals[energy_at]);
+    } else {
+      if (std::isfinite(e) && std::isfinite(e_prev)) work += -f_prev * (e - e_prev);
+      tr.actuator_energy_J.push_back(work);
+    }
+    if (segment_at >= 0) tr.operator_segment.push_back(static_cast<int>(signals[segment_at]));
+    e_prev = e;
+    f_prev = f;
+    if (out.recorder) {
+      engine->record_row(row);
+      out.recorder->push(row);
+    }
+    ++out.ticks;
+    device.advance(T);
+  }
+  out.stop_reason = engine->fault();
+  engine->stop();
+
+  out.context = metrics_context(scene);
+  out.metrics = compute_metrics(tr, out.context, mo);
+  if (!out.stop_reason.empty()) {
+    out.metrics.stable = false;
+    out.metrics.stability_reason = "the engine stopped: " + out.stop_reason;
+  }
+  return out;
+}
+
+nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutcome& o) {
+  const RunMetrics& m = o.metrics;
+  const double desired = std::isnan(run.stiffness)
+                             ? (scene.objects.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                      : scene.objects[0].material.stiffness_N_per_m)
+                             : run.stiffness;
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& om : m.objects)
+    objects.push_back({{"object", om.name},
+                       {"desired_stiffness", number_or_null(om.desired_stiffness)},
+                       {"displayed_stiffness", number_or_null(om.displayed_stiffness)},
+                       {"displayed_stiffness_slope", number_or_null(om.displayed_stiffness_slope)},
+                       {"rate_hardness", number_or_null(om.rate_hardness)},
+                       {"boundary_shift", number_or_null(om.boundary_shift)},
+                       {"exit_force_jump", number_or_null(om.exit_force_jump)},
+                       {"cycles_to_converge", om.cycles_to_converge ? nlohmann::json(*om.cycles_to_converge)
+                                                                    : nlohmann::json()},
+                       {"pressing_paths", om.pressing_paths},
+                       {"contacts", om.contacts}});
+  std::string profile;
+  if (scene.resolved.contains("device") && scene.resolved["device"].contains("profile") &&
+      scene.resolved["device"]["profile"].is_string())
+    profile = scene.resolved["device"]["profile"].get<std::string>();
+  return {
+      {"run_index", run.index},
+      {"scene", scene.name},
+      {"stabilizer", run.stabilizer},
+      {"desired_stiffness", number_or_null(desired)},
+      {"desired_stiffness_from_scene", std::isnan(run.stiffness)},
+      {"seed", scene.seed},
+      {"device", o.device_model},
+      {"device_profile", profile},
+      {"duration", static_cast<double>(o.ticks) * o.trace.period_s},
+      {"stable", m.stable},
+      {"stability_reason", m.stability_reason},
+      {"hold_windows", m.hold_windows},
+      {"displayed_stiffness", number_or_null(m.displayed_stiffness)},
+      {"displayed_stiffness_slope", number_or_null(m.displayed_stiffness_slope)},
+      {"displayed_stiffness_axes",
+       {number_or_null(m.displayed_stiffness_axes[0]), number_or_null(m.displayed_stiffness_axes[1]),
+        number_or_null(m.displayed_stiffness_axes[2])}},
+      {"rate_hardness", number_or_null(m.rate_hardness)},
+      {"peak_force", number_or_null(m.peak_force)},
+      {"peak_force_fraction", number_or_null(m.peak_force_fraction)},
+      {"saturated_ticks", m.saturated_ticks},
+      {"energy_generated", number_or_null(m.energy.total_J)},
+      {"energy_generated_max_cycle", number_or_null(m.energy.max_cycle_J)},
+      {"energy_generated_max_contact", number_or_null(m.energy.max_contact_J)},
+      {"oscillation_peak_to_peak", number_or_null(m.oscillation_peak_to_peak)},
+      {"oscillation_peak_to_peak_counts", number_or_null(m.oscillation_peak_to_peak_counts)},
+      {"oscillation_growth", number_or_null(m.oscillation_growth)},
+      {"boundary_shift", number_or_null(m.boundary_shift)},
+      {"exit_force_jump", number_or_null(m.exit_force_jump)},
+      {"exit_force_jump_max", number_or_null(m.exit_force_jump_max)},
+      {"cycles_to_converge", m.cycles_to_converge ? nlohmann::json(*m.cycles_to_converge) : nlohmann::json()},
+      {"pressing_paths", m.pressing_paths},
+      {"contacts", m.contacts},
+      {"objects", objects},
+      {"stop_reason", o.stop_reason},
+  };
+}
+
+std::string run_stem(const RunSpec& run, const Scene& scene) {
+  char k[64];
+  if (std::isnan(run.stiffness)) std::snprintf(k, sizeof k, "scene");
+  else std::snprintf(k, sizeof k, "%gNmm", run.stiffness * 1e-3);
+  return scene.name + "_" + k + "_" + run.stabilizer + "_seed" + std::to_string(scene.seed);
+}
+
+std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, const std::vector<SceneMatrix>& matrix,
+                                       const std::vector<RunSpec>& runs, PluginRegistry& registry,
+                                       const RunnerOptions& options) {
+  SharedRegistry shared{registry, {}};
+  std::vector<nlohmann::json> records(runs.size());
+  ProgressBar progress(runs.size(), "bench", options.progress);
+  std::atomic<std::size_t> next{0};
+  std::mutex notes_mutex;
+  std::vector<std::string> notes_printed;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= runs.size()) return;
+      const RunSpec& run = runs[i];
+      const SceneMatrix& m = matrix[run.scene];
+      try {
+        std::vector<std::string> dropped;
+        const Scene scene = scene_for_run(scenes[run.scene].scene, run, m.settings, shared, &dropped);
+        if (!dropped.empty()) {
+          std::lock_guard lock(notes_mutex);
+          std::string note = run.stabilizer + ":";
+          for (const auto& d : dropped) note += " " + d;
+          if (std::find(notes_printed.begin(), notes_printed.end(), note) == notes_printed.end()) {
+            notes_printed.push_back(note);
+            std::string keys;
+            for (const auto& d : dropped) keys += (keys.empty() ? "" : ", ") + d;
+            std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n",
+                         run.stabilizer.c_str(), keys.c_str());
+          }
+        }
+        RunOutcome outcome = simulate(scene, shared, !options.csv_dir.empty(), options.metrics);
+        records[i] = run_record(run, scene, outcome);
+        if (outcome.recorder) outcome.recorder->write_csv(options.csv_dir / (run_stem(run, scene) + ".csv"));
+        if (options.on_run) options.on_run(run, scene, outcome);
+      } catch (const std::exception& e) {
+        records[i] = {{"run_index", run.index},
+                      {"scene", scenes[run.scene].scene.name},
+                      {"stabilizer", run.stabilizer},
+                      {"desired_stiffness", number_or_null(run.stiffness)},
+                      {"seed", scenes[run.scene].scene.seed + static_cast<std::uint64_t>(run.seed_offset)},
+                      {"error", e.what()}};
+      }
+      progress.advance();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(runs.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  progress.finish();
+  return records;
+}
+
+}  // namespace haptic::bench

@@ -1,0 +1,86 @@
+#pragma once
+// Runs benchmark matrices: each run builds its own Engine from the scene
+// (overrides, stiffness, stabilizer, seed applied), simulates it as fast as
+// possible while capturing a ContactTrace, and computes its metrics. Runs go
+// in parallel on `jobs` threads; the shared PluginRegistry is only touched
+// under a mutex, while components are created.
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haptic/bench/contact_trace.hpp"
+#include "haptic/bench/run_matrix.hpp"
+#include "haptic/bench/run_metrics.hpp"
+#include "haptic/recorder.hpp"
+#include "haptic/registry.hpp"
+#include "haptic/scene.hpp"
+
+namespace haptic::bench {
+
+// A loaded scene with what the bench reads beside the scene format: the
+// "_bench" section of the file ({"stiffness": [...], "stabilizers": [...],
+// "settings": {plugin: {key: value}}, "plots": {...}}) and "_claims".
+struct BenchScene {
+  std::filesystem::path file;
+  Scene scene;
+  nlohmann::json bench = nlohmann::json::object();
+  nlohmann::json claims = nlohmann::json::array();
+};
+BenchScene load_bench_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+// The registry lock shared by every thread that creates components.
+struct SharedRegistry {
+  PluginRegistry& registry;
+  std::mutex mutex;
+};
+
+// The scene of one run: stiffness on every object (when not NaN), the
+// stabilizer replaced (dropped keys returned in `dropped`), its extra
+// settings merged, the seed offset added.
+Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json& settings,
+                    SharedRegistry& shared, std::vector<std::string>* dropped = nullptr);
+
+struct RunOutcome {
+  ContactTrace trace;
+  RunMetrics metrics;
+  MetricsContext context;
+  std::string device_model;
+  std::string stop_reason;  // "" when the duration elapsed
+  std::size_t ticks = 0;
+  std::unique_ptr<Recorder> recorder;  // the engine's per-tick log when asked for
+};
+
+// Builds the engine and simulates scene.duration_s (or `duration_s` > 0).
+// Throws what Engine::from_scene throws.
+RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
+                    const MetricsOptions& metrics = {}, double duration_s = 0);
+
+// The JSON record of a run (SI units; NaN -> null).
+nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutcome& outcome);
+
+struct RunnerOptions {
+  int jobs = 1;
+  bool progress = false;                 // a progress bar on stderr
+  std::filesystem::path csv_dir;         // per-run CSV logs when not empty
+  MetricsOptions metrics;
+  // Called on the worker thread after each run (plots write their data here).
+  std::function<void(const RunSpec&, const Scene&, const RunOutcome&)> on_run;
+};
+
+// Runs `runs` of the matrix; returns one record per run, in run order. A run
+// that cannot be built gets {"run_index", ..., "error": message}.
+std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes,
+                                       const std::vector<SceneMatrix>& matrix, const std::vector<RunSpec>& runs,
+                                       PluginRegistry& registry, const RunnerOptions& options);
+
+// The file name stem of a run's CSV log and plot data.
+std::string run_stem(const RunSpec& run, const Scene& scene);
+
+}  // namespace haptic::bench

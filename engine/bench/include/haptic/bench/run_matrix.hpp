@@ -1,0 +1,54 @@
+#pragma once
+// The run matrix of a benchmark: scene x stiffness x stabilizer x seed, in
+// a fixed order, and its slices for --shard I/N.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace haptic::bench {
+
+// One scene's part of the matrix.
+struct SceneMatrix {
+  std::filesystem::path scene;           // as given on the command line
+  std::vector<std::string> stabilizers;  // plugin names
+  std::vector<double> stiffness;         // N/m; NaN = keep the scene's own stiffness
+  int seeds = 1;                         // operator seeds scene.seed, scene.seed + 1, ...
+  std::vector<std::string> overrides;    // --set PATH=VALUE
+  // Extra keys per stabilizer ("_bench": {"settings": {"sfa": {...}}} in the scene).
+  nlohmann::json settings = nlohmann::json::object();
+};
+
+struct RunSpec {
+  std::size_t index = 0;  // position in the whole matrix
+  std::size_t scene = 0;  // index into the SceneMatrix list
+  std::string stabilizer;
+  double stiffness = 0;   // N/m or NaN
+  int seed_offset = 0;    // 0 .. seeds - 1
+};
+
+// Every run, scene-major, then stiffness, stabilizer, seed.
+std::vector<RunSpec> expand(const std::vector<SceneMatrix>& matrix);
+
+// "I/N" with 1 <= I <= N; throws Error on anything else.
+struct Shard {
+  int index = 1, count = 1;
+};
+Shard parse_shard(const std::string& text);
+// Runs of slice I of N: every N-th run starting at I - 1 (round robin keeps
+// the slices balanced when runs of one stabilizer cost alike).
+std::vector<RunSpec> slice(const std::vector<RunSpec>& runs, const Shard& shard);
+
+// "1,3,5 N/mm" (a unit on the last item applies to the items without one),
+// "1 N/mm,5000 N/m", or "scene" (keep the scene's stiffness). Throws Error.
+std::vector<double> parse_stiffness_list(const std::string& text);
+// The same from a JSON array of quantities ("5 N/mm", SI numbers, "scene").
+std::vector<double> stiffness_list_from_json(const nlohmann::json& list, const std::string& where);
+
+// The matrix as JSON (recorded in reports so that merge can check slices).
+nlohmann::json to_json(const std::vector<SceneMatrix>& matrix);
+
+}  // namespace haptic::bench

@@ -1,0 +1,74 @@
+#pragma once
+// Every figure of one benchmark run, computed from its ContactTrace
+// (docs/metrics.md defines each).
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "haptic/bench/boundary_shift.hpp"
+#include "haptic/bench/contact_trace.hpp"
+#include "haptic/bench/cycles_to_converge.hpp"
+#include "haptic/bench/displayed_stiffness.hpp"
+#include "haptic/bench/energy_generated.hpp"
+#include "haptic/bench/exit_force_jump.hpp"
+#include "haptic/bench/oscillation.hpp"
+#include "haptic/bench/peak_force.hpp"
+#include "haptic/bench/pressing_paths.hpp"
+#include "haptic/bench/rate_hardness.hpp"
+
+namespace haptic::bench {
+
+struct MetricsOptions {
+  DisplayedStiffnessOptions stiffness;
+  ConvergenceOptions convergence;
+  RateHardnessOptions rate_hardness;
+  HoldWindowOptions holds;
+  double path_hysteresis_m = 0;  // 0 = default_path_hysteresis(trace)
+};
+
+struct ObjectMetrics {
+  int object = -1;
+  std::string name;
+  double desired_stiffness = 0;  // N/m
+  double displayed_stiffness = 0, displayed_stiffness_slope = 0, rate_hardness = 0;
+  double boundary_shift = 0, exit_force_jump = 0;
+  std::optional<int> cycles_to_converge;
+  std::size_t pressing_paths = 0, contacts = 0;
+};
+
+struct RunMetrics {
+  bool stable = true;
+  std::string stability_reason;
+  double displayed_stiffness = 0;        // N/m, median secant of the last paths
+  double displayed_stiffness_slope = 0;  // N/m
+  double displayed_stiffness_axes[3] = {0, 0, 0};
+  double rate_hardness = 0;              // N/m
+  double peak_force = 0;                 // N
+  double peak_force_fraction = 0;
+  std::size_t saturated_ticks = 0;
+  EnergyGenerated energy;
+  double oscillation_peak_to_peak = 0;   // m
+  double oscillation_peak_to_peak_counts = 0;
+  double oscillation_growth = 1;
+  std::size_t hold_windows = 0;
+  double boundary_shift = 0;             // m
+  double exit_force_jump = 0;            // N, last exit
+  double exit_force_jump_max = 0;        // N
+  std::optional<int> cycles_to_converge;
+  std::size_t pressing_paths = 0, contacts = 0;
+  std::vector<ObjectMetrics> objects;    // per touched object
+};
+
+// The scene context the metrics need: desired stiffness and name of every
+// object, and which operator segments are holds.
+struct MetricsContext {
+  std::vector<double> desired_stiffness;  // per object, N/m
+  std::vector<std::string> object_names;
+  std::set<int> hold_segments;
+};
+
+RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& context,
+                           const MetricsOptions& options = {});
+
+}  // namespace haptic::bench

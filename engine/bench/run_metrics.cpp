@@ -1,0 +1,79 @@
+#include "haptic/bench/run_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace haptic::bench {
+
+RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx, const MetricsOptions& o) {
+  RunMetrics m;
+  const auto episodes = contact_episodes(trace);
+  const double h = o.path_hysteresis_m > 0 ? o.path_hysteresis_m : default_path_hysteresis(trace);
+  const auto paths = pressing_paths(trace, episodes, h);
+  const auto stiff = path_stiffness(trace, paths, o.stiffness);
+  const auto onsets = contact_onsets(trace, episodes, paths, o.rate_hardness);
+  const std::size_t last = o.stiffness.summary_paths;
+
+  m.contacts = episodes.size();
+  m.pressing_paths = paths.size();
+  m.displayed_stiffness = displayed_stiffness(stiff, -1, last);
+  m.displayed_stiffness_slope = displayed_stiffness_slope(stiff, -1, last);
+  for (int a = 0; a < 3; ++a) m.displayed_stiffness_axes[a] = displayed_stiffness_axis(stiff, a, last);
+  m.rate_hardness = rate_hardness(onsets);
+  const PeakForce pf = peak_force(trace);
+  m.peak_force = pf.peak_N;
+  m.peak_force_fraction = pf.fraction_of_max;
+  m.saturated_ticks = pf.saturated_ticks;
+  m.energy = energy_generated(trace, episodes, paths);
+  m.boundary_shift = boundary_shift(trace, episodes);
+  const ExitForceJump jump = exit_force_jump(trace, episodes);
+  m.exit_force_jump = jump.last_N;
+  m.exit_force_jump_max = jump.max_N;
+
+  StabilityOptions so;
+  so.encoder_step_m = trace.encoder_step_m;
+  const OscillationResult osc = oscillation(trace, hold_windows(trace, ctx.hold_segments, o.holds), so);
+  m.stable = osc.stable;
+  m.stability_reason = osc.reason;
+  m.oscillation_peak_to_peak = osc.peak_to_peak_m;
+  m.oscillation_peak_to_peak_counts = osc.peak_to_peak_counts;
+  m.oscillation_growth = osc.growth;
+  m.hold_windows = osc.windows;
+
+  // Per touched object, in object order.
+  std::vector<bool> touched(ctx.desired_stiffness.size(), false);
+  for (const auto& ep : episodes)
+    if (ep.object >= 0 && static_cast<std::size_t>(ep.object) < touched.size()) touched[ep.object] = true;
+  double desired_all = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < touched.size(); ++k) {
+    if (!touched[k]) continue;
+    const int obj = static_cast<int>(k);
+    ObjectMetrics om;
+    om.object = obj;
+    om.name = k < ctx.object_names.size() ? ctx.object_names[k] : std::to_string(k);
+    om.desired_stiffness = ctx.desired_stiffness[k];
+    om.displayed_stiffness = displayed_stiffness(stiff, obj, last);
+    om.displayed_stiffness_slope = displayed_stiffness_slope(stiff, obj, last);
+    om.rate_hardness = rate_hardness(onsets, obj);
+    om.boundary_shift = boundary_shift(trace, episodes, obj);
+    om.exit_force_jump = exit_force_jump(trace, episodes, obj).last_N;
+    om.cycles_to_converge = cycles_to_converge(stiff, om.desired_stiffness, obj, o.convergence);
+    for (const auto& p : paths) om.pressing_paths += p.object == obj;
+    for (const auto& ep : episodes) om.contacts += ep.object == obj;
+    if (std::isnan(desired_all)) desired_all = om.desired_stiffness;
+    m.objects.push_back(om);
+  }
+  // Over all objects: converged when every touched object converged (the
+  // largest count); a single object gives its own count.
+  m.cycles_to_converge.reset();
+  bool all = !m.objects.empty();
+  int worst = 0;
+  for (const auto& om : m.objects) {
+    if (!om.cycles_to_converge) all = false;
+    else worst = std::max(worst, *om.cycles_to_converge);
+  }
+  if (all) m.cycles_to_converge = worst;
+  return m;
+}
+
+}  // namespace haptic::bench

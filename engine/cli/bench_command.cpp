@@ -1,0 +1,169 @@
+// haptic bench SCENE...: every stabilizer x stiffness x operator seed on the
+// same device, operator and objects; a side-by-side table, a JSON report,
+// per-tick CSV logs and gnuplot figures. `haptic bench merge` joins slices.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/claims.hpp"
+#include "haptic/bench/plots.hpp"
+#include "haptic/bench/report.hpp"
+#include "haptic/bench/run_matrix.hpp"
+#include "haptic/errors.hpp"
+
+namespace haptic::cli {
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<std::string> all_stabilizers(PluginRegistry& reg) {
+  std::vector<std::string> out;
+  reg.scan();
+  for (const auto& p : reg.plugins())
+    if (p.kind == PluginKind::stabilizer) out.push_back(p.name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void write_json(const std::string& file, const nlohmann::json& report) {
+  std::ofstream out(file);
+  if (!out) throw Error("cannot write " + file);
+  out << report.dump(2) << "\n";
+}
+
+void setup(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "bench", "Benchmark stabilizers side by side on scenes (stabilizer x stiffness x operator seed)");
+  struct Options {
+    std::vector<std::string> scenes;
+    std::vector<std::string> overrides;
+    std::vector<std::string> plugin_paths;
+    std::string stabilizers, stiffness, json, csv, plots, shard;
+    int seeds = 0;
+    int jobs = 0;
+    bool no_progress = false;
+    std::string merge_out;
+    std::vector<std::string> merge_in;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("scenes", o->scenes, "Scene files (JSON)");
+  cmd->add_option("--stabilizers", o->stabilizers,
+                  "Comma-separated stabilizer plugins (default: the scene's _bench list, else every one found)");
+  cmd->add_option("--stiffness", o->stiffness,
+                  "Stiffness of every object of the scene, a list: \"1,3,5,10 N/mm\"; \"scene\" keeps the "
+                  "scene's own (default: the scene's _bench list, else scene)");
+  cmd->add_option("--seeds", o->seeds, "Operator seeds per cell: the scene's seed, seed + 1, ... (default 1)");
+  cmd->add_option("--set", o->overrides, "Override a scene value: PATH=VALUE")->type_name("PATH=VALUE");
+  cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
+  cmd->add_option("--json", o->json, "Write the report (SI units) to this file")->type_name("FILE");
+  cmd->add_option("--csv", o->csv, "Write each run's per-tick log into this directory")->type_name("DIR");
+  cmd->add_option("--plots", o->plots, "Draw PNG and SVG figures (gnuplot) into this directory")->type_name("DIR");
+  cmd->add_option("--jobs,-j", o->jobs, "Parallel runs (default: the number of cores)");
+  cmd->add_option("--shard", o->shard, "Run only slice I of N (1 <= I <= N); join slices with `bench merge`")
+      ->type_name("I/N");
+  cmd->add_flag("--no-progress", o->no_progress, "No progress bar (it is drawn only on a terminal anyway)");
+
+  auto* merge = cmd->add_subcommand("merge", "Join the JSON reports of --shard slices into one report");
+  merge->add_option("out", o->merge_out, "Merged report to write")->required();
+  merge->add_option("inputs", o->merge_in, "Slice reports")->required();
+  merge->callback([o] {
+    std::vector<nlohmann::json> reports;
+    for (const auto& f : o->merge_in) reports.push_back(bench::read_json_file(f));
+    const nlohmann::json merged = bench::merge_reports(reports);
+    write_json(o->merge_out, merged);
+    std::fputs(bench::report_table(merged).c_str(), stdout);
+    std::printf("merged %zu runs from %zu slices into %s\n", merged["runs"].size(), reports.size(),
+                o->merge_out.c_str());
+  });
+
+  cmd->callback([o, cmd, merge] {
+    if (merge->parsed()) return;
+    if (o->scenes.empty()) throw Error("bench: give at least one scene file (or `bench merge OUT IN...`)");
+    SceneOptions so;
+    so.plugin_paths = o->plugin_paths;
+    PluginRegistry& reg = registry(so);
+    const auto start = std::chrono::steady_clock::now();
+
+    std::vector<bench::BenchScene> scenes;
+    std::vector<bench::SceneMatrix> matrix;
+    for (const auto& file : o->scenes) {
+      bench::BenchScene b = bench::load_bench_scene(file, o->overrides);
+      for (const auto& dir : b.scene.plugin_paths) reg.add_search_dir(dir);
+      bench::SceneMatrix m;
+      m.scene = file;
+      m.overrides = o->overrides;
+      if (!o->stabilizers.empty()) m.stabilizers = split_list(o->stabilizers);
+      else if (b.bench.contains("stabilizers")) m.stabilizers = b.bench["stabilizers"].get<std::vector<std::string>>();
+      else m.stabilizers = all_stabilizers(reg);
+      for (const auto& s : m.stabilizers) reg.get(PluginKind::stabilizer, s);  // unknown names fail here
+      if (!o->stiffness.empty()) m.stiffness = bench::parse_stiffness_list(o->stiffness);
+      else if (b.bench.contains("stiffness"))
+        m.stiffness = bench::stiffness_list_from_json(b.bench["stiffness"], file + ": _bench.stiffness");
+      else m.stiffness = {std::nan("")};
+      m.seeds = o->seeds > 0 ? o->seeds : b.bench.value("seeds", 1);
+      if (b.bench.contains("settings")) m.settings = b.bench["settings"];
+      matrix.push_back(std::move(m));
+      scenes.push_back(std::move(b));
+    }
+    const auto all = bench::expand(matrix);
+    std::optional<bench::Shard> shard;
+    auto runs = all;
+    if (!o->shard.empty()) {
+      shard = bench::parse_shard(o->shard);
+      runs = bench::slice(all, *shard);
+    }
+
+    bench::RunnerOptions ro;
+    ro.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ro.progress = !o->no_progress;
+    if (!o->csv.empty()) {
+      std::filesystem::create_directories(o->csv);
+      ro.csv_dir = o->csv;
+    }
+    std::unique_ptr<bench::PlotWriter> plots;
+    if (!o->plots.empty()) {
+      plots = std::make_unique<bench::PlotWriter>(o->plots);
+      ro.on_run = [&plots](const bench::RunSpec& run, const Scene& scene, const bench::RunOutcome& outcome) {
+        plots->add_run(run, scene, outcome);
+      };
+    }
+    auto records = bench::run_matrix(scenes, matrix, runs, reg, ro);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const nlohmann::json report = bench::make_report(matrix, all.size(), std::move(records), shard);
+
+    std::fputs(bench::report_table(report).c_str(), stdout);
+    if (!shard) {
+      const std::string claims = bench::claims_table(scenes, report);
+      if (!claims.empty()) std::printf("Claims of the seed paper vs this benchmark\n%s\n", claims.c_str());
+    }
+    double simulated = 0;
+    for (const auto& r : report["runs"])
+      if (r.contains("duration")) simulated += r["duration"].get<double>();
+    std::printf("%zu runs (%s%zu in the matrix), %.1f s simulated in %.2f s wall on %d thread(s)\n",
+                report["runs"].size(), shard ? ("slice " + o->shard + " of ").c_str() : "", all.size(), simulated,
+                wall, ro.jobs);
+    if (!o->json.empty()) write_json(o->json, report);
+    if (plots) {
+      const auto files = plots->draw();
+      std::printf("plots: %zu figure(s) in %s\n", files.size(), o->plots.c_str());
+    }
+  });
+}
+
+const CommandRegistration registration{&setup};
+
+}  // namespace
+}  // namespace haptic::cli

@@ -1,0 +1,104 @@
+// haptic perf: the engine's speed figures, printed and (--json) written.
+//   default     simulation speed (simulated s per wall s) and tick compute
+//               time of each scene
+//   --servo     real-time period statistics at 1 kHz and 10 kHz
+//   --collision per-tick collision + proxy cost (see docs/collision.md)
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "haptic/bench/simulation_speed.hpp"
+#include "haptic/bench/table.hpp"
+#include "haptic/bench/tick_cost.hpp"
+#include "haptic/engine.hpp"
+#include "haptic/servo_loop.hpp"
+
+namespace haptic::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> scenes{"scenes/flat_wall.json", "scenes/perf/flat_wall_hand.json"};
+  std::vector<std::string> plugin_paths;
+  bool servo = false;
+  double servo_duration_s = 10.0;
+  std::string json;
+};
+
+nlohmann::json simulation_figures(const Options& o, PluginRegistry& registry) {
+  nlohmann::json out = nlohmann::json::array();
+  bench::Table table({"scene", "simulated s", "x real time", "ns/tick", "tick p50 us", "tick p99 us",
+                      "tick max us"});
+  for (const auto& path : o.scenes) {
+    const Scene scene = load_scene(path);
+    const auto speed = bench::measure_simulation_speed(scene, registry);
+    const auto cost = bench::measure_tick_cost(scene, registry);
+    table.add_row({scene.name, bench::fixed(speed.simulated_s, 1), bench::fixed(speed.x_realtime, 0),
+                   bench::fixed(speed.ns_per_tick, 0), bench::fixed(cost.p50_us, 2),
+                   bench::fixed(cost.p99_us, 2), bench::fixed(cost.max_us, 1)});
+    out.push_back({{"scene", scene.name},
+                   {"sim_speed_x_realtime", speed.x_realtime},
+                   {"median_sim_speed_x_realtime", speed.median_x_realtime},
+                   {"ns_per_tick", speed.ns_per_tick},
+                   {"tick_compute_us", {{"p50", cost.p50_us}, {"p99", cost.p99_us},
+                                        {"p99_9", cost.p99_9_us}, {"max", cost.max_us}}}});
+  }
+  std::printf("Simulation speed and tick compute time (one core, fast mode)\n%s\n", table.render().c_str());
+  return out;
+}
+
+nlohmann::json servo_figures(const Options& o, PluginRegistry& registry) {
+  nlohmann::json out = nlohmann::json::array();
+  bench::Table table({"rate Hz", "ticks", "period err p50 us", "p99 us", "p99.9 us", "max us", "overruns"});
+  for (const double rate : {1000.0, 10000.0}) {
+    const std::string override_rate = "device.rate=" + std::to_string(rate);
+    const std::vector<std::string> overrides{override_rate};
+    const Scene scene = load_scene(o.scenes.front(), overrides);
+    auto engine = Engine::from_scene(scene, registry);
+    RunOptions run_options;
+    run_options.duration_s = o.servo_duration_s;
+    run_options.realtime = true;
+    run_options.max_consecutive_overruns = 1u << 30;  // measure, do not stop
+    const RunReport r = run(*engine, run_options);
+    table.add_row({bench::fixed(rate, 0), std::to_string(r.ticks), bench::fixed(r.period.p50_us, 1),
+                   bench::fixed(r.period.p99_us, 1), bench::fixed(r.period.p99_9_us, 1),
+                   bench::fixed(r.period.max_us, 1), std::to_string(r.period.overruns)});
+    out.push_back({{"rate_hz", rate},
+                   {"ticks", r.ticks},
+                   {"period_error_us", {{"p50", r.period.p50_us}, {"p99", r.period.p99_us},
+                                        {"p99_9", r.period.p99_9_us}, {"max", r.period.max_us}}},
+                   {"overruns", r.period.overruns},
+                   {"skipped_periods", r.period.skipped_periods}});
+  }
+  std::printf("Real-time servo loop, %s, %.0f s per rate\n%s\n", o.scenes.front().c_str(),
+              o.servo_duration_s, table.render().c_str());
+  return out;
+}
+
+void setup(CLI::App& app) {
+  auto* cmd = app.add_subcommand("perf", "Measure simulation speed, tick cost, servo timing, collision cost");
+  auto o = std::make_shared<Options>();
+  cmd->add_option("scenes", o->scenes, "Scenes to measure (default: the flat wall, with a push and with a hand)");
+  cmd->add_flag("--servo", o->servo, "Also run the real-time loop at 1 kHz and 10 kHz");
+  cmd->add_option("--servo-duration", o->servo_duration_s, "Seconds per rate for --servo (default 10)");
+  cmd->add_option("--json", o->json, "Write the figures to this JSON file")->type_name("FILE");
+  cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
+  cmd->callback([o] {
+    SceneOptions scene_options;
+    scene_options.plugin_paths = o->plugin_paths;
+    PluginRegistry& registry = cli::registry(scene_options);
+    nlohmann::json out = nlohmann::json::object();
+    out["simulation"] = simulation_figures(*o, registry);
+    // The headline figure: the flat wall with a hand operator (the last default scene).
+    out["sim_speed_x_realtime"] = out["simulation"].back()["sim_speed_x_realtime"];
+    if (o->servo) out["servo"] = servo_figures(*o, registry);
+    if (!o->json.empty()) std::ofstream(o->json) << out.dump(2) << "\n";
+  });
+}
+
+const CommandRegistration registration{&setup};
+
+}  // namespace
+}  // namespace haptic::cli

@@ -1,0 +1,2 @@
+haptic_add_test(NAME test_stabilizer_energy_bounding SOURCES test_energy_bounding.cpp
+  LIBRARIES haptic_stabilizer_energy_bounding_static)

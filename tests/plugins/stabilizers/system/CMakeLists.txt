@@ -1,0 +1,4 @@
+# System tests: the stabilizers on the simulated Phantom Premium profile with
+# a hand operator, through the whole engine (device, bullet collision,
+# servo loop, recorder) and the benchmark's stability classifier.
+haptic_add_test(NAME test_stabilizers_system SOURCES test_stabilizers_system.cpp LIBRARIES haptic::bench)

@@ -1,0 +1,170 @@
+// System tests of the stabilizer plugins (issue 4): each one loaded by name
+// into the whole engine (simulated Phantom Premium 1.5 profile, bullet
+// collision, servo loop, recorder) with a lightly held hand, and judged by
+// the benchmark's stability classifier (docs/metrics.md).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "haptic/bench/stability.hpp"
+#include "haptic/engine.hpp"
+#include "haptic/recorder.hpp"
+#include "haptic/scene.hpp"
+#include "haptic/servo_loop.hpp"
+#include "test_paths.hpp"
+
+using namespace haptic;
+using namespace haptic::bench;
+
+namespace {
+
+struct Trace {
+  std::vector<double> t, y, e, contact, f, segment, energy;
+  std::vector<double> offset, kd_signal;
+  double q = 0.0;
+  double first_contact = INFINITY;
+  std::size_t first_index = 0;
+};
+
+Trace run_fixture(const std::string& fixture, std::vector<std::string> overrides) {
+  const auto file = test::source_dir() / "tests/fixtures/scenes/stabilizers" / fixture;
+  const Scene scene = load_scene(file, overrides);
+  auto engine = Engine::from_scene(scene, test::registry());
+  const std::size_t ticks = static_cast<std::size_t>(scene.duration_s * engine->device().info().rate_hz) + 16;
+  Recorder rec(engine->record_columns(), ticks);
+  RunOptions options;
+  options.duration_s = scene.duration_s;
+  options.recorder = &rec;
+  const RunReport report = run(*engine, options);
+  INFO("stop reason: " << report.stop_reason);
+  REQUIRE(report.stop_reason.empty());
+  Trace tr;
+  tr.q = engine->device().info().encoder_resolution_m;
+  tr.t = rec.series("time_s");
+  tr.y = rec.series("y_m");
+  tr.e = rec.series("penetration_m");
+  tr.contact = rec.series("contact");
+  tr.f = rec.series("fy_cmd_N");
+  tr.segment = rec.series("device.hand_segment");
+  tr.energy = rec.series("device.energy_actuator_J");
+  const auto& columns = rec.columns();
+  const auto has = [&](const std::string& c) { return std::find(columns.begin(), columns.end(), c) != columns.end(); };
+  if (has("stabilizer.offset_N")) tr.offset = rec.series("stabilizer.offset_N");
+  if (has("stabilizer.displayed_stiffness_N_per_m")) tr.kd_signal = rec.series("stabilizer.displayed_stiffness_N_per_m");
+  tr.first_contact = first_contact_time(tr.t, tr.contact);
+  tr.first_index = static_cast<std::size_t>(std::find_if(tr.contact.begin(), tr.contact.end(),
+                                                         [](double c) { return c >= 0.5; }) -
+                                            tr.contact.begin());
+  return tr;
+}
+
+StabilityResult hold_stability(const Trace& tr) {
+  StabilityOptions o;
+  o.encoder_step_m = tr.q;
+  return classify_stability(tr.t, tr.y, tr.contact, tr.first_contact + 0.5, tr.t.back(), o);
+}
+
+// Rate-hardness (seed eq. 6, Lawrence et al.): least-squares slope of the
+// commanded normal force over the penetration during the first 20 ms after
+// first contact (the first pressing path at the hand's approach speed).
+double rate_hardness(const Trace& tr, double window_s = 0.02) {
+  double se = 0, sf = 0, see = 0, sef = 0;
+  int n = 0;
+  for (std::size_t i = tr.first_index; i < tr.t.size() && tr.t[i] <= tr.first_contact + window_s; ++i) {
+    se += tr.e[i], sf += tr.f[i], see += tr.e[i] * tr.e[i], sef += tr.e[i] * tr.f[i];
+    ++n;
+  }
+  return (n * sef - se * sf) / (n * see - se * se);
+}
+
+struct Cycle {
+  double kd;        // displayed stiffness f/e at the deepest sample, N/m
+  double offset;    // SFA offset at that sample, N
+  double energy;    // actuator energy over the cycle, J (> 0: the VE gave energy)
+};
+
+// Per in-contact hand cycle (script segment `segment`, period `period_s`):
+// the secant stiffness at the deepest point from the original boundary.
+std::vector<Cycle> cycles(const Trace& tr, int segment, double period_s) {
+  std::vector<Cycle> out;
+  std::size_t start = 0;
+  while (start < tr.t.size() && tr.segment[start] != segment) ++start;
+  if (start == tr.t.size()) return out;
+  const double t0 = tr.t[start];
+  for (int k = 0;; ++k) {
+    std::size_t best = tr.t.size(), last = start;
+    for (std::size_t i = start; i < tr.t.size() && tr.t[i] < t0 + (k + 1) * period_s; ++i) {
+      last = i;
+      if (tr.t[i] < t0 + k * period_s) continue;
+      if (best == tr.t.size() || tr.e[i] > tr.e[best]) best = i;
+    }
+    if (best == tr.t.size() || tr.t[last] < t0 + (k + 1) * period_s - 2e-3 || tr.segment[last] != segment) break;
+    std::size_t first = best;
+    while (first > 0 && tr.t[first] >= t0 + k * period_s) --first;
+    out.push_back({tr.f[best] / tr.e[best], tr.offset.empty() ? 0.0 : tr.offset[best],
+                   tr.energy[last] - tr.energy[first]});
+  }
+  return out;
+}
+
+std::string wall(const char* stiffness) { return std::string("objects.0.material.stiffness=") + stiffness; }
+
+}  // namespace
+
+TEST_CASE("at 5 N/mm the plain spring buzzes under a light grasp", "[system][stabilizers]") {
+  const auto r = hold_stability(run_fixture("hand_wall.json", {"stabilizer.plugin=none", wall("5 N/mm")}));
+  INFO(r.reason);
+  CHECK(r.verdict == StabilityVerdict::unstable);
+}
+
+TEST_CASE("at 5 N/mm sfa, extended_sfa, virtual_coupling and tdpa are stable", "[system][stabilizers]") {
+  for (const char* plugin : {"sfa", "extended_sfa", "virtual_coupling", "tdpa"}) {
+    const auto r =
+        hold_stability(run_fixture("hand_wall.json", {std::string("stabilizer.plugin=") + plugin, wall("5 N/mm")}));
+    INFO(plugin << ": " << r.reason);
+    CHECK(r.verdict == StabilityVerdict::stable);
+  }
+}
+
+TEST_CASE("measure", "[.measure]") {
+  for (const char* plugin : {"none", "damping", "sfa", "extended_sfa", "virtual_coupling", "tdpa", "energy_bounding"}) {
+    for (const char* k : {"1 N/mm", "5 N/mm", "10 N/mm"}) {
+      const auto tr = run_fixture("hand_wall.json", {std::string("stabilizer.plugin=") + plugin, wall(k)});
+      const auto r = hold_stability(tr);
+      std::cout << plugin << " @ " << k << ": " << to_string(r.verdict) << " p2p " << r.peak_to_peak_counts
+                << " counts, growth " << r.growth << ", H_R " << rate_hardness(tr) / 1000 << " N/mm ("
+                << r.reason << ")\n";
+    }
+  }
+  for (const char* mode : {"first_sample", "every_sample"}) {
+    for (const char* plugin : {"sfa", "extended_sfa"}) {
+      const auto tr = run_fixture("hand_cycles.json", {std::string("stabilizer.plugin=") + plugin,
+                                                       std::string("stabilizer.offset_update=") + mode});
+      const auto r = hold_stability(tr);
+      std::cout << plugin << " " << mode << " @ 10 N/mm cycles: " << to_string(r.verdict) << " (" << r.reason
+                << ")\n";
+      for (const auto& c : cycles(tr, 3, 1.0))
+        std::cout << "  k_d " << c.kd / 1000 << " N/mm, offset " << c.offset << " N, energy " << c.energy * 1e3
+                  << " mJ\n";
+    }
+  }
+}
+
+TEST_CASE("debug trace", "[.debug]") {
+  const char* plugin = std::getenv("PLUGIN") ? std::getenv("PLUGIN") : "none";
+  const char* k = std::getenv("K") ? std::getenv("K") : "5 N/mm";
+  const char* fixture = std::getenv("FIXTURE") ? std::getenv("FIXTURE") : "hand_wall.json";
+  std::vector<std::string> overrides = {std::string("stabilizer.plugin=") + plugin, wall(k)};
+  if (const char* extra = std::getenv("SET")) overrides.push_back(extra);
+  const auto tr = run_fixture(fixture, overrides);
+  const int step = std::getenv("STEP") ? std::atoi(std::getenv("STEP")) : 10;
+  for (std::size_t i = 0; i < tr.t.size(); i += step)
+    std::cout << tr.t[i] << " y " << tr.y[i] * 1e3 << " e " << tr.e[i] * 1e3 << " f " << tr.f[i] << " c "
+              << tr.contact[i] << " seg " << tr.segment[i] << (tr.offset.empty() ? "" : " off ")
+              << (tr.offset.empty() ? 0.0 : tr.offset[i]) << "\n";
+}

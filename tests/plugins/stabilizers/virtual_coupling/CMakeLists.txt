@@ -1,0 +1,2 @@
+haptic_add_test(NAME test_stabilizer_virtual_coupling SOURCES test_virtual_coupling.cpp
+  LIBRARIES haptic_stabilizer_virtual_coupling_static)
