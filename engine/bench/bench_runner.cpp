@@ -33,7 +33,12 @@ MetricsContext metrics_context(const Scene& scene) {
   if (op.is_object() && op.contains("script") && op["script"].is_array()) {
     const auto& script = op["script"];
     for (std::size_t k = 0; k < script.size(); ++k)
-      if (script[k].is_object() && script[k].value("type", "") == "hold") c.hold_segments.insert(static_cast<int>(k));
+      if (script[k].is_object()) {
+        // Segments in which the operator means to stay in contact.
+        const std::string type = script[k].value("type", "");
+        if (type == "press" || type == "hold" || type == "cycles" || type == "drag")
+          c.hold_segments.insert(static_cast<int>(k));
+      }
     c.hold_segments.insert(static_cast<int>(script.size()));  // after the script the reference holds still
   }
   return c;
@@ -51,18 +56,26 @@ BenchScene load_bench_scene(const std::filesystem::path& file, const std::vector
   return b;
 }
 
+std::string plugin_of(const std::string& label, const nlohmann::json& settings) {
+  if (settings.is_object() && settings.contains(label) && settings[label].contains("plugin"))
+    return settings[label]["plugin"].get<std::string>();
+  return label;
+}
+
 Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json& settings, SharedRegistry& shared,
                     std::vector<std::string>* dropped) {
   Scene s = base;
   if (!std::isnan(run.stiffness))
     for (auto& o : s.objects) o.material.stiffness_N_per_m = run.stiffness;
+  const std::string plugin = plugin_of(run.stabilizer, settings);
   {
     std::lock_guard lock(shared.mutex);
-    auto d = replace_stabilizer(s, run.stabilizer, shared.registry);
+    auto d = replace_stabilizer(s, plugin, shared.registry);
     if (dropped) *dropped = std::move(d);
   }
   if (settings.is_object() && settings.contains(run.stabilizer))
-    for (const auto& [key, value] : settings[run.stabilizer].items()) s.stabilizer.config[key] = value;
+    for (const auto& [key, value] : settings[run.stabilizer].items())
+      if (key != "plugin") s.stabilizer.config[key] = value;
   s.seed = base.seed + static_cast<std::uint64_t>(run.seed_offset);
   return s;
 }
@@ -192,6 +205,7 @@ nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutco
       {"run_index", run.index},
       {"scene", scene.name},
       {"stabilizer", run.stabilizer},
+      {"plugin", scene.stabilizer.plugin},
       {"desired_stiffness", number_or_null(desired)},
       {"desired_stiffness_from_scene", std::isnan(run.stiffness)},
       {"seed", scene.seed},
@@ -203,9 +217,9 @@ nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutco
       {"hold_windows", m.hold_windows},
       {"displayed_stiffness", number_or_null(m.displayed_stiffness)},
       {"displayed_stiffness_slope", number_or_null(m.displayed_stiffness_slope)},
-      {"displayed_stiffness_axes",
-       {number_or_null(m.displayed_stiffness_axes[0]), number_or_null(m.displayed_stiffness_axes[1]),
-        number_or_null(m.displayed_stiffness_axes[2])}},
+      {"displayed_stiffness_x", number_or_null(m.displayed_stiffness_axes[0])},
+      {"displayed_stiffness_y", number_or_null(m.displayed_stiffness_axes[1])},
+      {"displayed_stiffness_z", number_or_null(m.displayed_stiffness_axes[2])},
       {"rate_hardness", number_or_null(m.rate_hardness)},
       {"peak_force", number_or_null(m.peak_force)},
       {"peak_force_fraction", number_or_null(m.peak_force_fraction)},

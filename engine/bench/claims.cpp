@@ -12,7 +12,7 @@
 namespace haptic::bench {
 namespace {
 
-double si(const nlohmann::json& v, const std::string& where) {
+double si(const nlohmann::json& v, const std::string& /*where*/) {
   if (v.is_number()) return v.get<double>();
   return parse_quantity(v.get<std::string>()).si;
 }

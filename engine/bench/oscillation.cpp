@@ -14,15 +14,17 @@ std::vector<HoldWindow> hold_windows(const ContactTrace& trace, const std::set<i
   if (trace.operator_segment.size() == n) {
     std::size_t i = 0;
     while (i < n) {
-      const int seg = trace.operator_segment[i];
+      const bool in = hold_segments.count(trace.operator_segment[i]) > 0;
       std::size_t j = i;
-      while (j < n && trace.operator_segment[j] == seg) ++j;
-      if (hold_segments.count(seg)) {
-        const double begin = trace.time_s[i] + o.settle_s, end = trace.time_s[j - 1];
-        std::size_t first = i;
-        while (first < j && trace.time_s[first] < begin) ++first;
-        if (end - begin >= o.min_length_s - 1e-9 && first < j && trace.touching[first] >= 0.5)
-          out.push_back({begin, end});
+      while (j < n && (hold_segments.count(trace.operator_segment[j]) > 0) == in) ++j;
+      if (in) {
+        // From the first contact of the phase, after the impact settles.
+        std::size_t c = i;
+        while (c < j && trace.touching[c] < 0.5) ++c;
+        if (c < j) {
+          const double begin = trace.time_s[c] + o.settle_s, end = trace.time_s[j - 1];
+          if (end - begin >= o.min_length_s - 1e-9) out.push_back({begin, end});
+        }
       }
       i = j;
     }

@@ -56,6 +56,7 @@ void PlotWriter::add_run(const RunSpec& run, const Scene& scene, const RunOutcom
                 std::isnan(run.stiffness) ? "" : (std::to_string(run.stiffness * 1e-3).substr(0, 5) + " N/mm").c_str(),
                 o.device_model.c_str());
   g.title = title;
+  g.duration_s = static_cast<double>(o.ticks) * tr.period_s;
   g.entries.push_back({run.index, run.stabilizer, data});
 }
 
@@ -88,22 +89,23 @@ std::vector<fs::path> PlotWriter::draw() const {
       else
         s << "set terminal svg size 1600," << 60 + 190 * rows << " font 'Sans,10'\n";
       s << "set output '" << out.string() << "'\n"
-        << "set datafile missing 'nan'\nset datafile missing NaN\nset grid\nset key off\n"
+        << "set termoption noenhanced\nset datafile missing NaN\nset grid\nset key off\nset offsets 0, 0, graph 0.08, 0\n"
+        << "set xrange [0:" << g.duration_s << "]\n"
         << "set multiplot layout " << rows << ",4 title '" << g.title << "' font 'Sans,13'\n";
       for (int r = 0; r < rows; ++r) {
         const std::string d = "'" + g.entries[r].data.string() + "'";
         const std::string name = g.entries[r].stabilizer;
         const bool last = r == rows - 1;
         s << "set xlabel '" << (last ? "time [s]" : "") << "'\n";
-        s << "set title '" << name << ": penetration'\nset ylabel 'e [mm]'\n"
-          << "plot " << d << " using 1:2 with lines lw 1 lc rgb '#1f77b4'\n";
+        s << "set title '" << name << ": penetration'\nset ylabel 'e [mm]'\nset yrange [-1:*]\n"
+          << "plot " << d << " using 1:2 with lines lw 1 lc rgb '#1f77b4'\nset autoscale y\n";
         s << "set title '" << name << ": force'\nset ylabel 'f [N]'\n"
           << "plot " << d << " using 1:3 with lines lw 1 lc rgb '#d62728'\n";
         s << "set title '" << name << ": displayed stiffness'\nset ylabel 'k_d [N/mm]'\nset yrange [0:*]\n"
           << "plot " << d << " using 1:4 with steps lw 1.5 lc rgb '#2ca02c'";
         if (std::isfinite(kde)) s << ", " << kde << " with lines dt 2 lc rgb 'black'";
         s << "\n";
-        s << "set title '" << name << ": rate-hardness'\nset ylabel 'H_R [N/mm]'\n"
+        s << "set title '" << name << ": rate-hardness'\nset ylabel 'H_R [N/mm]'\nset yrange [0:*]\n"
           << "plot " << d << " using 1:5 with points pt 7 ps 0.3 lc rgb '#9467bd'";
         if (std::isfinite(kde)) s << ", " << kde << " with lines dt 2 lc rgb 'black'";
         s << "\nset autoscale y\n";
@@ -123,7 +125,7 @@ std::vector<fs::path> PlotWriter::draw() const {
       else
         l << "set terminal svg size " << 380 * cols << "," << 60 + 330 * lrows << " font 'Sans,10'\n";
       l << "set output '" << lout.string() << "'\n"
-        << "set datafile missing NaN\nset grid\nset key off\nset xlabel 'penetration e [mm]'\nset ylabel 'f [N]'\n"
+        << "set termoption noenhanced\nset datafile missing NaN\nset grid\nset key off\nset xlabel 'penetration e [mm]'\nset ylabel 'f [N]'\n"
         << "set multiplot layout " << lrows << "," << cols << " title '" << g.title
         << ": force vs penetration' font 'Sans,13'\n";
       for (int r = 0; r < rows; ++r) {

@@ -46,7 +46,7 @@ std::vector<double> rate_hardness_series(const ContactTrace& trace, std::span<co
                                          double window_s) {
   std::vector<double> out(trace.size(), std::numeric_limits<double>::quiet_NaN());
   const auto w = static_cast<std::size_t>(std::llround(window_s / trace.period_s));
-  const double min_move = trace.encoder_step_m > 0 ? 2.0 * trace.encoder_step_m : 20e-6;
+  const double min_move = trace.encoder_step_m > 0 ? 3.0 * trace.encoder_step_m : 30e-6;
   for (const auto& p : paths)
     for (std::size_t i = p.begin + 1; i <= p.end; ++i) {
       const std::size_t lo = i > p.begin + w ? i - w : p.begin;

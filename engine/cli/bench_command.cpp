@@ -108,7 +108,8 @@ void setup(CLI::App& app) {
       if (!o->stabilizers.empty()) m.stabilizers = split_list(o->stabilizers);
       else if (b.bench.contains("stabilizers")) m.stabilizers = b.bench["stabilizers"].get<std::vector<std::string>>();
       else m.stabilizers = all_stabilizers(reg);
-      for (const auto& s : m.stabilizers) reg.get(PluginKind::stabilizer, s);  // unknown names fail here
+      for (const auto& s : m.stabilizers)  // unknown names fail here
+        reg.get(PluginKind::stabilizer, bench::plugin_of(s, b.bench.value("settings", nlohmann::json::object())));
       if (!o->stiffness.empty()) m.stiffness = bench::parse_stiffness_list(o->stiffness);
       else if (b.bench.contains("stiffness"))
         m.stiffness = bench::stiffness_list_from_json(b.bench["stiffness"], file + ": _bench.stiffness");

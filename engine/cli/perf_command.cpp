@@ -4,12 +4,14 @@
 //   --servo     real-time period statistics at 1 kHz and 10 kHz
 //   --collision per-tick collision + proxy cost (see docs/collision.md)
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "haptic/bench/collision_cost.hpp"
 #include "haptic/bench/simulation_speed.hpp"
 #include "haptic/bench/table.hpp"
 #include "haptic/bench/tick_cost.hpp"
@@ -23,6 +25,9 @@ struct Options {
   std::vector<std::string> scenes{"scenes/flat_wall.json", "scenes/perf/flat_wall_hand.json"};
   std::vector<std::string> plugin_paths;
   bool servo = false;
+  bool collision = false;
+  std::size_t collision_ticks = 50000;
+  std::string work_dir = "build/perf";
   double servo_duration_s = 10.0;
   std::string json;
 };
@@ -77,12 +82,24 @@ nlohmann::json servo_figures(const Options& o, PluginRegistry& registry) {
   return out;
 }
 
+nlohmann::json collision_figures(const Options& o, PluginRegistry& registry) {
+  std::filesystem::create_directories(o.work_dir);
+  const auto cases = bench::standard_collision_cases(o.work_dir, o.collision_ticks);
+  const auto report = bench::measure_collision_cost(cases, registry);
+  std::printf("Collision + proxy cost per tick (meshes written to %s)\n%s\n", o.work_dir.c_str(),
+              bench::format_collision_cost(report).c_str());
+  return bench::to_json(report);
+}
+
 void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("perf", "Measure simulation speed, tick cost, servo timing, collision cost");
   auto o = std::make_shared<Options>();
   cmd->add_option("scenes", o->scenes, "Scenes to measure (default: the flat wall, with a push and with a hand)");
   cmd->add_flag("--servo", o->servo, "Also run the real-time loop at 1 kHz and 10 kHz");
   cmd->add_option("--servo-duration", o->servo_duration_s, "Seconds per rate for --servo (default 10)");
+  cmd->add_flag("--collision", o->collision, "Measure the collision + proxy cost per tick instead");
+  cmd->add_option("--collision-ticks", o->collision_ticks, "Timed ticks per collision case (default 50000)");
+  cmd->add_option("--work-dir", o->work_dir, "Where --collision writes its generated meshes (default build/perf)");
   cmd->add_option("--json", o->json, "Write the figures to this JSON file")->type_name("FILE");
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
   cmd->callback([o] {
@@ -90,10 +107,14 @@ void setup(CLI::App& app) {
     scene_options.plugin_paths = o->plugin_paths;
     PluginRegistry& registry = cli::registry(scene_options);
     nlohmann::json out = nlohmann::json::object();
-    out["simulation"] = simulation_figures(*o, registry);
-    // The headline figure: the flat wall with a hand operator (the last default scene).
-    out["sim_speed_x_realtime"] = out["simulation"].back()["sim_speed_x_realtime"];
-    if (o->servo) out["servo"] = servo_figures(*o, registry);
+    if (o->collision) {
+      out = collision_figures(*o, registry);
+    } else {
+      out["simulation"] = simulation_figures(*o, registry);
+      // The headline figure: the flat wall with a hand operator (the last default scene).
+      out["sim_speed_x_realtime"] = out["simulation"].back()["sim_speed_x_realtime"];
+      if (o->servo) out["servo"] = servo_figures(*o, registry);
+    }
     if (!o->json.empty()) std::ofstream(o->json) << out.dump(2) << "\n";
   });
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "haptic/bench/stabilizer_swap.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/recorder.hpp"
@@ -25,22 +26,11 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 // --stabilizer NAME replaces the scene's stabilizer; keys the new plugin does
 // not know are dropped (and named), the rest are kept.
 void replace_stabilizer(Scene& scene, const std::string& name, PluginRegistry& registry) {
-  if (name.empty() || name == scene.stabilizer.plugin) return;
-  const PluginInfo& info = registry.get(PluginKind::stabilizer, name);
-  nlohmann::json kept = nlohmann::json::object();
-  std::string dropped;
-  for (const auto& [key, value] : scene.stabilizer.config.items()) {
-    bool known = false;
-    for (std::size_t i = 0; i < info.descriptor->key_count; ++i)
-      known = known || key == info.descriptor->keys[i].name;
-    if (known) kept[key] = value;
-    else dropped += (dropped.empty() ? "" : ", ") + key;
-  }
-  if (!dropped.empty())
-    std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n", name.c_str(),
-                 dropped.c_str());
-  scene.stabilizer.plugin = name;
-  scene.stabilizer.config = kept;
+  const auto dropped = bench::replace_stabilizer(scene, name, registry);
+  std::string keys;
+  for (const auto& k : dropped) keys += (keys.empty() ? "" : ", ") + k;
+  if (!keys.empty())
+    std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n", name.c_str(), keys.c_str());
 }
 
 void setup(CLI::App& app) {

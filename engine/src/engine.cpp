@@ -80,42 +80,50 @@ void Engine::start() {
     device_->close();
     throw;
   }
+  // The device may only know its real limits once open (the Phantom reads
+  // them from the HD): the safety layer takes them from there.
+  safety_ = SafetyFilter(device_->info(), options_.safety);
   started_ = true;
+  forces_off_ = false;
   stopped_ = false;
 }
 
-void Engine::stop() noexcept {
-  if (!started_ || stopped_) return;
-  try {
-    device_->write(Eigen::Vector3d::Zero());
-  } catch (...) {
-  }
-  device_->disable_forces();
-  device_->close();
-  stopped_ = true;
-}
-
-void Engine::fail(const char* component, const std::string& message) noexcept {
+void Engine::zero_and_disable() noexcept {
   try {
     device_->write(Eigen::Vector3d::Zero());
   } catch (...) {
   }
   last_.applied_force_N.setZero();
+  if (!forces_off_) device_->disable_forces();
+  forces_off_ = true;
+}
+
+void Engine::stop() noexcept {
+  if (!started_ || stopped_) return;
+  zero_and_disable();
+  device_->close();
+  stopped_ = true;
+}
+
+void Engine::fail(const char* component, const std::string& message) noexcept {
+  // Zero force and forces off at once; closing the device waits for stop()
+  // on the application's thread (a fault may be raised on the device's own
+  // scheduler thread, which must not close the device under itself).
+  zero_and_disable();
   safety_.trip(component);
   try {
     if (fault_.empty()) fault_ = std::string(component) + ": " + message;
   } catch (...) {
   }
-  stop();
 }
 
 void Engine::emergency_stop(const char* reason) noexcept {
-  if (!started_ || stopped_) return;
+  if (!running()) return;
   fail("emergency stop", reason ? reason : "requested");
 }
 
 bool Engine::tick(double period_s) noexcept {
-  if (!started_ || stopped_) return false;
+  if (!running()) return false;
   // Plugins should not throw in the tick; one that does is stopped here with
   // zero force and its exception named, instead of terminating the process.
   const char* stage = "device";

@@ -38,6 +38,9 @@ std::string list_of(const std::vector<PluginInfo>& plugins, PluginKind kind) {
 }  // namespace
 
 PluginRegistry::PluginRegistry() : search_path_(default_search_path()) {}
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path) {
+  for (const auto& dir : search_path) add_search_dir(dir);
+}
 PluginRegistry::~PluginRegistry() = default;
 
 std::vector<fs::path> PluginRegistry::default_search_path() {

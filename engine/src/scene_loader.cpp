@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 
@@ -134,10 +135,64 @@ std::string syntax_error(const std::string& display, const std::string& text,
          what;
 }
 
+// JSON keeps the last of two equal keys in an object; in a scene that is a
+// silent typo ("stiffness" written twice), so the parse refuses it. Follows
+// the parser's events to know the JSON path of the object.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string display) : display_(std::move(display)) {}
+
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        if (!frames_.empty() && frames_.back().array)
+          path_.push_back(std::to_string(frames_.back().next_index++));
+        frames_.push_back({event == E::array_start, 0, {}});
+        break;
+      case E::key: {
+        const std::string key = parsed.get<std::string>();
+        if (!frames_.back().keys.insert(key).second) {
+          path_.push_back(key);
+          throw SceneError(display_ + ": " + join(path_, ".") +
+                           ": duplicate key (JSON would keep only the last value)");
+        }
+        path_.push_back(key);
+        break;
+      }
+      case E::value:
+        if (frames_.empty()) break;  // a document that is a single value
+        if (frames_.back().array)
+          ++frames_.back().next_index;
+        else
+          path_.pop_back();
+        break;
+      case E::object_end:
+      case E::array_end:
+        frames_.pop_back();
+        if (!frames_.empty()) path_.pop_back();  // the key or index of the finished container
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::size_t next_index;
+    std::set<std::string> keys;
+  };
+  std::string display_;
+  std::vector<Frame> frames_;
+  std::vector<std::string> path_;
+};
+
 json read_json(const fs::path& file, const std::string& display, const char* what) {
   const std::string text = read_text(file, display, what);
   try {
-    return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+    return json::parse(text, DuplicateKeyCheck(display), /*allow_exceptions=*/true,
+                       /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     throw SceneError(syntax_error(display, text, e));
   }

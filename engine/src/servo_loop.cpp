@@ -125,15 +125,14 @@ bool scheduler_tick(void* user) noexcept {
 
 RunReport run(Engine& engine, const RunOptions& options) {
   RunReport report;
+  const auto wall_start = std::chrono::steady_clock::now();
+  engine.start();  // first: an opened device may report another rate
   const double rate = engine.device().info().rate_hz;
   Loop loop{engine, options, 1.0 / rate,
             static_cast<std::size_t>(std::llround(options.duration_s * rate)),
             std::vector<double>(engine.record_columns().size()), {}};
   loop.errors_us.reserve(loop.max_ticks + 1);
-  const auto wall_start = std::chrono::steady_clock::now();
   Device& device = engine.device();
-
-  engine.start();
   if (loop.max_ticks == 0) {
     // nothing to run
   } else if (device.has_own_scheduler()) {

@@ -23,25 +23,26 @@ int main(int argc, char** argv) {
     const double period = 1.0 / engine->device().info().rate_hz;
 
     engine->start();
-    double max_depth = 0.0, max_force = 0.0;
+    double max_depth = 0.0, max_force = 0.0, last_depth = 0.0, last_force = 0.0;
     for (long i = 0; i < ticks; ++i) {
       if (argc > 3 && i == ticks / 2) {
         // Swap the stabilizer halfway: built here, applied at a tick boundary.
-        haptic::PluginSection section{argv[3], {}, "embed: stabilizer"};
+        haptic::PluginSection section{argv[3], nlohmann::json::object(), "embed: stabilizer"};
         auto retired = engine->swap_stabilizer(
             haptic::Engine::make_stabilizer(scene, section, registry, engine->device().info()));
       }
       if (!engine->tick(period)) break;
       engine->device().advance(period);  // simulated devices only; hardware ignores it
-      max_depth = std::max(max_depth, engine->last().penetration_m);
-      max_force = std::max(max_force, engine->last().applied_force_N.norm());
+      last_depth = engine->last().penetration_m;
+      last_force = engine->last().applied_force_N.norm();
+      max_depth = std::max(max_depth, last_depth);
+      max_force = std::max(max_force, last_force);
     }
-    engine->stop();
-    const auto& last = engine->last();
+    engine->stop();  // zero force, forces off, device closed
     std::printf("scene %s: %ld ticks on %s with %s\n", scene.name.c_str(), ticks,
                 engine->device().info().model.c_str(), scene.stabilizer.plugin.c_str());
-    std::printf("penetration: last %.4f mm, max %.4f mm\n", last.penetration_m * 1e3, max_depth * 1e3);
-    std::printf("force: last %.4f N, max %.4f N\n", last.applied_force_N.norm(), max_force);
+    std::printf("penetration: last %.4f mm, max %.4f mm\n", last_depth * 1e3, max_depth * 1e3);
+    std::printf("force: last %.4f N, max %.4f N\n", last_force, max_force);
     if (!engine->fault().empty()) {
       std::fprintf(stderr, "stopped: %s\n", engine->fault().c_str());
       return 1;

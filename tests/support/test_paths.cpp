@@ -4,9 +4,8 @@ namespace haptic::test {
 
 PluginRegistry& registry() {
   static PluginRegistry* instance = [] {
-    auto* r = new PluginRegistry();  // lives for the process, like the plugins it loads
-    r->add_search_dir(plugin_dir());
-    return r;
+    // Lives for the process, like the plugins it loads.
+    return new PluginRegistry(std::vector<std::filesystem::path>{plugin_dir()});
   }();
   return *instance;
 }

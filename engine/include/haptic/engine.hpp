@@ -59,13 +59,15 @@ class BOOST_SYMBOL_VISIBLE Engine {
   // DeviceError); stop() zeroes the force, disables and closes. Idempotent.
   void start();
   void stop() noexcept;
-  bool running() const { return started_ && !stopped_; }
+  // Started, not stopped, and no fault: ticks compute forces.
+  bool running() const { return started_ && !stopped_ && !forces_off_; }
 
   // One servo tick of `period_s` (the measured period). Returns false once
   // the engine has stopped on a fault; the force is then zero.
   bool tick(double period_s) noexcept;
 
-  // Emergency stop from the servo thread or a signal handler: zero force now.
+  // Emergency stop from the servo thread: zero force and forces off now;
+  // the device is closed by stop().
   void emergency_stop(const char* reason) noexcept;
 
   // Replaces the active stabilizer at this tick boundary; the force is
@@ -98,6 +100,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
 
  private:
   void fail(const char* component, const std::string& message) noexcept;
+  void zero_and_disable() noexcept;
 
   std::unique_ptr<Device> device_;
   std::unique_ptr<CollisionBackend> collision_;
@@ -112,6 +115,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
   std::string fault_;
   bool started_ = false;
   bool stopped_ = false;
+  bool forces_off_ = false;
   std::size_t stuck_ticks_ = 0;
   std::size_t device_signal_count_ = 0;
   std::size_t stabilizer_signal_count_ = 0;

@@ -33,6 +33,8 @@ class BOOST_SYMBOL_VISIBLE PluginRegistry {
  public:
   // Starts with default_search_path().
   PluginRegistry();
+  // Searches exactly these directories (tests, sandboxed applications).
+  explicit PluginRegistry(std::vector<std::filesystem::path> search_path);
   ~PluginRegistry();
 
   // $HAPTIC_PLUGIN_PATH (colon-separated), then haptic/plugins beside the

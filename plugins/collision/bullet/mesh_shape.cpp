@@ -1,5 +1,6 @@
 #include "mesh_shape.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
@@ -10,7 +11,10 @@ namespace haptic::plugins::bullet {
 
 namespace {
 constexpr double kBaryTol = 1e-9;  // triangles grown by this (barycentric) so shared edges never leak
-constexpr double kNear = 1e-8;     // m, margin of a triangle's neighbourhood box (> kSkin)
+// Margin of a triangle's neighbourhood box: a fraction of its size, so a
+// proxy sliding a little past an edge is still inside (and > kSkin).
+constexpr double kNearFraction = 0.15;
+constexpr double kNearMin = 1e-8;  // m
 constexpr std::size_t kMaxNear = 48;  // longer lists are slower than the tree
 }
 
@@ -72,8 +76,9 @@ MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool 
   std::vector<std::uint32_t> list;
   for (std::size_t i = 0; i < tris.size(); ++i) {
     Eigen::AlignedBox3d region = sorted_boxes[i];
-    region.min().array() -= kNear;
-    region.max().array() += kNear;
+    const double margin = std::max(kNearMin, kNearFraction * region.sizes().maxCoeff());
+    region.min().array() -= margin;
+    region.max().array() += margin;
     near_box_[i] = region;
     list.clear();
     tree_.box_query(region.min(), region.max(), [&](std::uint32_t j) {
@@ -154,8 +159,17 @@ bool MeshShape::intersect_near(int feature, const Eigen::Vector3d& a, const Eige
   if (feature < 0 || std::size_t(feature) >= near_box_.size()) return intersect(a, b, t_max, hit);
   const std::uint32_t begin = near_begin_[std::size_t(feature)], end = near_begin_[std::size_t(feature) + 1];
   const Eigen::AlignedBox3d& region = near_box_[std::size_t(feature)];
-  if (begin == end || !region.contains(a) || !region.contains(b)) return intersect(a, b, t_max, hit);
-  double best = t_max, side = 1.0;
+  if (begin == end || !region.contains(a)) return intersect(a, b, t_max, hit);
+  // Part of the segment inside the region: [0, t_exit].
+  const Eigen::Vector3d u = b - a;
+  double t_exit = t_max;
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] > 0.0) t_exit = std::min(t_exit, (region.max()[i] - a[i]) / u[i]);
+    if (u[i] < 0.0) t_exit = std::min(t_exit, (region.min()[i] - a[i]) / u[i]);
+  }
+  // Every triangle crossing that part meets the region, so it is listed: a
+  // hit found there is the first hit of the whole segment.
+  double best = t_exit, side = 1.0;
   int found = -1;
   for (std::uint32_t k = begin; k < end; ++k) {
     double s;
@@ -164,7 +178,9 @@ bool MeshShape::intersect_near(int feature, const Eigen::Vector3d& a, const Eige
       side = s;
     }
   }
-  return finish(a, b, best, side, found, hit);
+  if (found >= 0) return finish(a, b, best, side, found, hit);
+  if (t_exit >= t_max) return false;
+  return intersect(a, b, t_max, hit);
 }
 
 bool MeshShape::finish(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double best, double side, int found,

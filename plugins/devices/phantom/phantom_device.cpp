@@ -366,7 +366,9 @@ void PhantomDevice::enable_forces() {
 }
 
 void PhantomDevice::zero_force_now() noexcept {
-  command_N_.setZero();
+  // command_N_ belongs to the servo thread while the servo is scheduled;
+  // from outside, stop_requested_ (set by the callers) makes it send zero.
+  if (t_in_hd_callback || !servo_scheduled_) command_N_.setZero();
   // Inside a callback the servo frame itself writes zero (stop_requested_).
   if (open_ && hd_scheduler_running_ && !t_in_hd_callback) {
     lib_->scheduleSynchronous(&zero_force_callback, this, hd::HD_MAX_SCHEDULER_PRIORITY);
@@ -376,7 +378,8 @@ void PhantomDevice::zero_force_now() noexcept {
 
 void PhantomDevice::disable_forces() noexcept {
   if (!open_) return;
-  if (t_in_hd_callback) stop_requested_.store(true, std::memory_order_release);
+  // Forces off ends the servo callback too: it sends zero and finishes.
+  if (t_in_hd_callback || servo_scheduled_) stop_requested_.store(true, std::memory_order_release);
   zero_force_now();
   lib_->disable(hd::HD_FORCE_OUTPUT);
   if (!t_in_hd_callback) drain_errors();  // the servo callback drains its own
@@ -408,6 +411,7 @@ void PhantomDevice::stop_scheduler() noexcept {
     lib_->unschedule(servo_handle_);
     drain_errors();
     servo_scheduled_ = false;
+    command_N_.setZero();  // the servo no longer runs: this thread owns it again
     tick_ = nullptr;
     user_ = nullptr;
   }

@@ -1,7 +1,6 @@
 haptic_add_plugin(NAME simulated KIND device SOURCES
   simulated_plugin.cpp
   simulated_device.cpp
-  axis_dynamics.cpp
   thermal_limiter.cpp
   position_sensor.cpp
   operator_model.cpp
@@ -9,3 +8,6 @@ haptic_add_plugin(NAME simulated KIND device SOURCES
   prescribed_motion.cpp
   hand_script.cpp
   hand_operator.cpp)
+# The inner loop of every simulated run: worth -O3 whatever the build type.
+target_compile_options(haptic_device_simulated PRIVATE -O3)
+target_compile_options(haptic_device_simulated_static PRIVATE -O3)

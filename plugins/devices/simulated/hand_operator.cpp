@@ -33,8 +33,12 @@ void HandOperator::reset(std::uint64_t seed) noexcept {
   disturbance_.setZero();
   script_.reset(p_.start_m);
   script_.evaluate(0.0, x_ref_, v_ref_);
+  sample_ref_start_ = x_ref_;
+  sample_t0_ = 0.0;
   x_hand_ = handle_start_;
+  hand_start_ = handle_start_;
   v_hand_.setZero();
+  v_previous_.setZero();
 }
 
 void HandOperator::begin_sample(double t_s, double dt_s, const Eigen::Vector3d& x,
@@ -46,6 +50,12 @@ void HandOperator::begin_sample(double t_s, double dt_s, const Eigen::Vector3d& 
                : Eigen::Vector3d(p_.grip_stiffness_N_per_m * (x_hand_ - x) +
                                  p_.grip_damping_N_s_per_m * (v_hand_ - v));
   script_.sense(t_s, felt);
+  // The reference over this sample: its ends, and the mean velocity between.
+  Eigen::Vector3d x_end, v_end;
+  script_.evaluate(t_s, sample_ref_start_, v_end);
+  script_.evaluate(t_s + dt_s, x_end, v_end);
+  sample_t0_ = t_s;
+  v_ref_ = dt_s > 0.0 ? Eigen::Vector3d((x_end - sample_ref_start_) / dt_s) : Eigen::Vector3d::Zero();
 
   // Disturbances, held over the sample (their bandwidth is far below the rate).
   disturbance_.setZero();
@@ -63,36 +73,48 @@ void HandOperator::begin_sample(double t_s, double dt_s, const Eigen::Vector3d& 
   }
 }
 
-Eigen::Vector3d HandOperator::held_force(double t_s, double h_s, const Eigen::Vector3d& x,
+void HandOperator::step(double t_s, double h_s, const Eigen::Vector3d& x, const Eigen::Vector3d& v) noexcept {
+  // The reference at mid-piece, linear between the sample's ends (its
+  // curvature over one sample is far below a nanometre).
+  x_ref_ = sample_ref_start_ + (t_s + 0.5 * h_s - sample_t0_) * v_ref_;
+  if (p_.rigid) return;
+  // The hand body over the piece, under its arm spring-damper, the grip and
+  // the disturbances. Viscous terms on v_hand are solved exactly; springs
+  // use mid-piece positions and the handle's velocity is extrapolated to
+  // mid-piece from the previous piece, so the coupling is second order in h.
+  if (hand_axis_.step_s() != h_s) hand_axis_.set_step(h_s);
+  const double k = p_.stiffness_N_per_m, b = p_.damping_N_s_per_m;
+  const double kg = p_.grip_stiffness_N_per_m, bg = p_.grip_damping_N_s_per_m;
+  const double half = 0.5 * h_s;
+  hand_start_ = x_hand_;
+  for (int i = 0; i < 3; ++i) {
+    const double v_mid = 1.5 * v[i] - 0.5 * v_previous_[i];
+    const double x_mid = x[i] + half * v[i];
+    const double hand_mid = x_hand_[i] + half * v_hand_[i];
+    const double f = k * (x_ref_[i] - hand_mid) + b * v_ref_[i] - kg * (hand_mid - x_mid) + bg * v_mid +
+                     disturbance_[i];
+    AxisState s{x_hand_[i], v_hand_[i]};
+    hand_axis_.advance_frictionless_step(s, f);
+    x_hand_[i] = s.x_m;
+    v_hand_[i] = s.v_m_per_s;
+  }
+  v_previous_ = v;
+}
+
+Eigen::Vector3d HandOperator::held_force(double, double h_s, const Eigen::Vector3d& x,
                                          const Eigen::Vector3d& v) noexcept {
-  // Springs act on positions predicted at mid-piece (x + v h/2): second
-  // order in h, where holding the start value would be first order.
-  script_.evaluate(t_s + 0.5 * h_s, x_ref_, v_ref_);
+  // Springs act on mid-piece positions (x + v h/2): second order in h,
+  // where holding the start value would be first order.
   const Eigen::Vector3d x_mid = x + (0.5 * h_s) * v;
   if (p_.rigid) {
     x_hand_ = x;
     return p_.stiffness_N_per_m * (x_ref_ - x_mid) + p_.damping_N_s_per_m * v_ref_ + disturbance_;
   }
-  const Eigen::Vector3d hand_mid = x_hand_ + (0.5 * h_s) * v_hand_;
-  return p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * v_hand_;
-}
-
-void HandOperator::step(double, double h_s, const Eigen::Vector3d& x, const Eigen::Vector3d& v) noexcept {
-  if (p_.rigid) return;
-  // The hand body under its arm spring-damper, the grip and the
-  // disturbances; viscous terms on v_hand are solved exactly, the rest held.
-  if (hand_axis_.step_s() != h_s) hand_axis_.set_step(h_s);
-  const Eigen::Vector3d hand_mid = x_hand_ + (0.5 * h_s) * v_hand_;
-  const Eigen::Vector3d x_mid = x + (0.5 * h_s) * v;
-  const Eigen::Vector3d f = p_.stiffness_N_per_m * (x_ref_ - hand_mid) + p_.damping_N_s_per_m * v_ref_ -
-                            p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * v +
-                            disturbance_;
-  for (int i = 0; i < 3; ++i) {
-    AxisState s{x_hand_[i], v_hand_[i]};
-    hand_axis_.advance(s, f[i], h_s);
-    x_hand_[i] = s.x_m;
-    v_hand_[i] = s.v_m_per_s;
-  }
+  // The hand has already moved over this piece (step): its mean position and
+  // mean velocity over the piece.
+  const Eigen::Vector3d hand_mid = 0.5 * (hand_start_ + x_hand_);
+  const Eigen::Vector3d hand_velocity = (x_hand_ - hand_start_) / h_s;
+  return p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * hand_velocity;
 }
 
 const std::vector<std::string>& HandOperator::signal_names() const { return names_; }

@@ -62,6 +62,10 @@ class HandOperator final : public OperatorModel {
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();  // tremor + noise, held over a sample
   Eigen::Vector3d x_ref_ = Eigen::Vector3d::Zero(), v_ref_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d x_hand_ = Eigen::Vector3d::Zero(), v_hand_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sample_ref_start_ = Eigen::Vector3d::Zero();  // reference at the sample's start
+  double sample_t0_ = 0.0;
+  Eigen::Vector3d hand_start_ = Eigen::Vector3d::Zero();  // hand position at the piece's start
+  Eigen::Vector3d v_previous_ = Eigen::Vector3d::Zero();  // handle velocity at the last piece's start
   std::vector<std::string> names_;
 };
 

@@ -37,13 +37,14 @@ class OperatorModel {
   // Once per device sample, before its substeps, with the handle's true state.
   virtual void begin_sample(double /*t_s*/, double /*dt_s*/, const Eigen::Vector3d& /*x_m*/,
                             const Eigen::Vector3d& /*v_m_per_s*/) noexcept {}
-  // The velocity-independent force on the handle held over [t, t + h], N.
-  virtual Eigen::Vector3d held_force(double t_s, double h_s, const Eigen::Vector3d& x_m,
-                                     const Eigen::Vector3d& v_m_per_s) noexcept = 0;
-  // Advances the operator's own state over [t, t + h] given the handle's
-  // state at t (called right after held_force for the same substep).
+  // Per piece [t, t + h], in this order: step() advances the operator's own
+  // state over the piece given the handle's state at t; held_force() then
+  // gives the velocity-independent force on the handle held over the piece
+  // (N), and may use the operator's state at both ends of the piece.
   virtual void step(double /*t_s*/, double /*h_s*/, const Eigen::Vector3d& /*x_m*/,
                     const Eigen::Vector3d& /*v_m_per_s*/) noexcept {}
+  virtual Eigen::Vector3d held_force(double t_s, double h_s, const Eigen::Vector3d& x_m,
+                                     const Eigen::Vector3d& v_m_per_s) noexcept = 0;
 
   // Back to the initial state; `seed` drives any randomness.
   virtual void reset(std::uint64_t seed) noexcept = 0;

@@ -115,8 +115,8 @@ void SimulatedDevice::advance_dynamic(double dt_s) noexcept {
   for (int k = 0; k < n; ++k) {
     Eigen::Vector3d held = Eigen::Vector3d::Zero();
     if (op_) {
-      held = op_->held_force(t, h, x_, v_);
       op_->step(t, h, x_, v_);
+      held = op_->held_force(t, h, x_, v_);
     }
     for (int a = 0; a < dof_; ++a) {
       AxisState s{x_[a], v_[a]};

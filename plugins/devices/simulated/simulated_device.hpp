@@ -29,7 +29,7 @@ struct SimulatedDeviceParams {
   DeviceInfo info;  // mass, damping and friction must be numbers
   Eigen::Vector3d initial_position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d initial_velocity_m_per_s = Eigen::Vector3d::Zero();
-  int substeps = 10;                       // exact pieces per sample
+  int substeps = 8;                        // exact pieces per sample
   double thermal_time_constant_s = 10.0;   // continuous-force model
   double velocity_cutoff_Hz = 0.0;         // velocity estimate low-pass (0 = raw difference)
 };

@@ -16,7 +16,7 @@ using haptic::ConfigType;
 constexpr std::array kKeys{
     ConfigKey{"initial_position", ConfigType::vector3, "m", "[0, 0, 0]", "true handle position at t = 0"},
     ConfigKey{"initial_velocity", ConfigType::vector3, "m/s", "[0, 0, 0]", "true handle velocity at t = 0"},
-    ConfigKey{"substeps", ConfigType::integer, "", "10",
+    ConfigKey{"substeps", ConfigType::integer, "", "8",
               "exact integration pieces per sample (the operator force is held over each)", 1, 10000},
     ConfigKey{"thermal_time_constant", ConfigType::quantity, "s", "10 s",
               "continuous-force model: low-pass time constant of |F|^2 (docs/operators.md)", 1e-3, 1e6},

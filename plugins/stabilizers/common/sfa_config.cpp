@@ -26,6 +26,11 @@ constexpr std::array kKeys{
               "reversal needed to start a new path; auto = one encoder count of the device", 0.0, 0.01},
     ConfigKey{"max_offset", ConfigType::quantity, "N", "auto",
               "largest feed-forward offset; auto = the device's peak force", 0.0, 1e6},
+    // extended_sfa only (the last key):
+    ConfigKey{"free_space_time", ConfigType::quantity, "s", "0.1 s",
+              "a re-contact sooner than this after leaving is a bounce and resumes as SFA, not as a new "
+              "k_de first path (choice: shorter than a deliberate lift-and-return of the hand)",
+              0.0, 10.0},
 };
 
 std::string si(double v, const char* unit) {
@@ -36,7 +41,8 @@ std::string si(double v, const char* unit) {
 
 }  // namespace
 
-std::span<const ConfigKey> sfa_keys() { return kKeys; }
+std::span<const ConfigKey> sfa_keys() { return std::span<const ConfigKey>(kKeys).first(kKeys.size() - 1); }
+std::span<const ConfigKey> extended_sfa_keys() { return kKeys; }
 
 SfaParameters sfa_parameters(const PluginContext& ctx, bool extended) {
   SfaParameters p;
@@ -54,6 +60,7 @@ SfaParameters sfa_parameters(const PluginContext& ctx, bool extended) {
     const double f = require_device(ctx, "max_offset").max_force_N;
     return f > 0.0 ? f : std::numeric_limits<double>::infinity();
   });
+  if (extended) p.free_space_time_s = ctx.config->number("free_space_time");
   return p;
 }
 

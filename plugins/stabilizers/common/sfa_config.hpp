@@ -9,6 +9,8 @@
 namespace haptic::plugins::stabilizers {
 
 std::span<const ConfigKey> sfa_keys();
+// sfa_keys() plus free_space_time.
+std::span<const ConfigKey> extended_sfa_keys();
 
 // Resolves the "auto" keys from ctx.device; throws SceneError naming the key.
 SfaParameters sfa_parameters(const PluginContext& ctx, bool extended);

@@ -6,11 +6,11 @@
 
 namespace haptic::plugins::stabilizers {
 
-double SfaContact::begin(const SfaParameters& p, double e_m, double k_de) noexcept {
+double SfaContact::begin(const SfaParameters& p, double e_m, double k_de, bool first_press) noexcept {
   *this = SfaContact{};
   detector_.set_hysteresis(p.path_hysteresis_m);
   detector_.start(e_m);
-  phase_ = p.extended ? SfaPhase::first_press : SfaPhase::pressing;
+  phase_ = p.extended && first_press ? SfaPhase::first_press : SfaPhase::pressing;
   paths_ = 1;
   e_prev_ = e_m;
   peak_e_ = -std::numeric_limits<double>::infinity();

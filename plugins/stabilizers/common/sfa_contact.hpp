@@ -28,6 +28,11 @@
 //   Outside the original boundary (e < 0) the force follows
 //   max(0, k_v*e + dO), reaching zero at the shifted boundary
 //   e~ = (k_v*e_i - f_i)/k_v of eq. (7), where the contact ends.
+// - Extended: only a contact from free space gets the k_de first path. A
+//   contact that comes back within free_space_time of the last one ending
+//   (a bounce) starts on the k_v line with no offset, as plain SFA does:
+//   repeating the active first cycle on every bounce pumps energy into the
+//   bounce (seed §VI: repeating that pattern goes unstable).
 // - Plain SFA: f = 0 for e < 0 (eq. 3), so the force drops by dO on leaving
 //   (the jerk the seed's §VI removes).
 #include <limits>
@@ -42,7 +47,9 @@ enum class SfaPhase : int { free = 0, first_press = 1, pressing = 2, releasing =
 class SfaContact {
  public:
   // First sample of a contact from free space; returns the normal force, N.
-  double begin(const SfaParameters& p, double e_m, double k_de_N_per_m) noexcept;
+  // `first_press` = false starts on SFA's k_v line even for extended SFA
+  // (a bounce that comes back within free_space_time).
+  double begin(const SfaParameters& p, double e_m, double k_de_N_per_m, bool first_press = true) noexcept;
   // Every later sample of the same contact; returns the normal force, N.
   double step(const SfaParameters& p, double e_m, double k_de_N_per_m) noexcept;
 

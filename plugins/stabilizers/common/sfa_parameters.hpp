@@ -23,6 +23,10 @@ struct SfaParameters {
   // Extended SFA (seed §VI): k_de on the first pressing path from free space,
   // and the releasing line extended to its x-intercept (seed eq. 7).
   bool extended = false;
+  // Extended SFA: a contact that ends and starts again within this time is a
+  // bounce of the same touch, not a new contact from free space; it resumes
+  // as SFA (k_v, no offset) instead of repeating the k_de first path, s.
+  double free_space_time_s = 0.1;
 };
 
 }  // namespace haptic::plugins::stabilizers

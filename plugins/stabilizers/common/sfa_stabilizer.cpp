@@ -16,7 +16,7 @@ SfaStabilizer::SfaStabilizer(const SfaParameters& parameters)
 const SfaContact* SfaStabilizer::contact(int object) const noexcept {
   const SfaContact* found = nullptr;
   slots_.for_each_active([&](const auto& slot) {
-    if (slot.object == object) found = &slot.state.sfa;
+    if (slot.object == object && !slot.state.lingering) found = &slot.state.sfa;
   });
   return found;
 }
@@ -58,15 +58,18 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
       continue;
     }
     State& s = slot->state;
-    if (fresh && e < 0.0) {
+    const bool bounce = !fresh && s.lingering;
+    if ((fresh || bounce) && e < 0.0) {
       // A reported contact not yet inside: nothing to start.
-      ContactSlots<State>::release(*slot);
+      if (fresh) ContactSlots<State>::release(*slot);
       continue;
     }
     s.normal = c.normal_world;
     s.point = c.point_world_m;
     s.k_de = c.material.stiffness_N_per_m;
-    double f = fresh ? s.sfa.begin(p_, e, s.k_de) : s.sfa.step(p_, e, s.k_de);
+    s.lingering = false;
+    double f = fresh ? s.sfa.begin(p_, e, s.k_de)
+                     : bounce ? s.sfa.begin(p_, e, s.k_de, false) : s.sfa.step(p_, e, s.k_de);
     // The material's own damper, inside the original boundary only.
     if (e > 0.0) f = std::max(0.0, f + c.material.damping_N_s_per_m * rate);
     force += f * s.normal;
@@ -74,6 +77,10 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
   }
   slots_.for_each_unseen([&](auto& slot) {
     State& s = slot.state;
+    if (s.lingering) {
+      if (in.time_s - s.left_at_s > p_.free_space_time_s) ContactSlots<State>::release(slot);
+      return;
+    }
     // The backend no longer reports this object: the HIP is outside the
     // original boundary. Extended SFA keeps the force on the releasing line
     // until it reaches zero at the shifted boundary (eq. 7), measuring e
@@ -92,9 +99,16 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
         }
       }
     }
+    if (p_.extended && p_.free_space_time_s > 0.0) {
+      s.lingering = true;
+      s.left_at_s = in.time_s;
+      return;
+    }
     ContactSlots<State>::release(slot);
   });
-  values_[kContacts] = static_cast<double>(slots_.active());
+  std::size_t touching = 0;
+  slots_.for_each_active([&](const auto& slot) { touching += slot.state.lingering ? 0 : 1; });
+  values_[kContacts] = static_cast<double>(touching);
   return force;
 }
 

@@ -13,9 +13,11 @@
 //
 // A contact's state (offset, paths, k_d) lives while the collision backend
 // reports that object, and (extended SFA) while the HIP is between the
-// original and the shifted boundary; then it is dropped, so the next contact
-// starts from free space with no offset (a kept offset would push with dO at
-// the first touch: a force step, and energy the hand did not put in).
+// original and the shifted boundary; then its offset is dropped, so the next
+// contact starts with no offset (a kept offset would push with dO at the
+// first touch: a force step, and energy the hand did not put in). Extended
+// SFA remembers for free_space_time that the object was touched, so that a
+// bounce resumes as SFA rather than as a new contact from free space.
 #include <array>
 #include <string>
 #include <vector>
@@ -46,6 +48,8 @@ class SfaStabilizer final : public Stabilizer {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitY();
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
     double k_de = 0.0;
+    bool lingering = false;  // contact over; kept to recognise a bounce
+    double left_at_s = 0.0;  // engine time the contact ended
   };
   enum Signal {
     kPenetration, kForce, kOffset, kDisplayed, kDesired, kShift, kShiftedBoundary, kPhase,

@@ -20,7 +20,7 @@ const PluginDescriptor* descriptor() {
   static const PluginDescriptor d{
       kPluginAbiVersion, PluginKind::stabilizer, "extended_sfa", "0.1.0",
       "extended SFA: k_de on the first pressing path, then SFA, release extended to the shifted boundary",
-      stabilizers::sfa_keys().data(), stabilizers::sfa_keys().size(), nullptr, nullptr, &create};
+      stabilizers::extended_sfa_keys().data(), stabilizers::extended_sfa_keys().size(), nullptr, nullptr, &create};
   return &d;
 }
 

@@ -102,8 +102,11 @@ TEST_CASE("NaN from the device zeroes the force and stops with a message", "[eng
   CHECK_FALSE(rig.engine->tick(kT));
   CHECK(rig.device->last_force.isZero());
   CHECK(rig.engine->fault() == "device: non-finite position or velocity (NaN or Inf) read from the device");
-  CHECK(rig.device->closed == 1);
+  CHECK(rig.device->disabled == 1);  // forces off at once
+  CHECK(rig.device->closed == 0);    // closed by stop(), off the servo thread
   CHECK_FALSE(rig.engine->tick(kT));
+  rig.engine->stop();
+  CHECK(rig.device->closed == 1);
 }
 
 TEST_CASE("a device read fault zeroes the force and names the device's error", "[engine][safety]") {

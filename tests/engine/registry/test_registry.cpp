@@ -27,11 +27,7 @@ std::string error_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
-PluginRegistry registry_with(const fs::path& dir) {
-  PluginRegistry r;
-  r.add_search_dir(dir);
-  return r;
-}
+PluginRegistry registry_with(const fs::path& dir) { return PluginRegistry({dir}); }
 }  // namespace
 
 TEST_CASE("registry loads the real plugin files of the build tree", "[registry]") {
@@ -52,7 +48,7 @@ TEST_CASE("registry loads the real plugin files of the build tree", "[registry]"
 
 TEST_CASE("registry refuses a plugin built for another ABI version", "[registry]") {
   const fs::path file = kBad / "wrong_abi" / "libhaptic_test_wrong_abi.so";
-  PluginRegistry r;
+  PluginRegistry r(std::vector<fs::path>{});
   CHECK(error_of([&] { r.load_file(file); }) ==
         file.string() + ": built for plugin ABI version " +
             std::to_string(haptic::kPluginAbiVersion + 1) + ", this engine has ABI version " +
@@ -67,7 +63,7 @@ TEST_CASE("registry refuses a plugin built for another ABI version", "[registry]
 
 TEST_CASE("registry refuses a library without a descriptor", "[registry]") {
   const fs::path file = kBad / "no_descriptor" / "libhaptic_test_no_descriptor.so";
-  PluginRegistry r;
+  PluginRegistry r(std::vector<fs::path>{});
   CHECK(error_of([&] { r.load_file(file); }) ==
         file.string() +
             ": not a haptic plugin: it exports no haptic_plugin_descriptor (HAPTIC_EXPORT_PLUGIN missing?)");
@@ -75,7 +71,7 @@ TEST_CASE("registry refuses a library without a descriptor", "[registry]") {
 
 TEST_CASE("registry refuses a file that is not a library", "[registry]") {
   const fs::path file = haptic::test::source_dir() / "README.md";
-  PluginRegistry r;
+  PluginRegistry r(std::vector<fs::path>{});
   const std::string message = error_of([&] { r.load_file(file); });
   CHECK_THAT(message, Catch::StartsWith(file.string() + ": cannot load the library: "));
 }

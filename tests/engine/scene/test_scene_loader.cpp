@@ -194,6 +194,13 @@ TEST_CASE("a syntax error names the file, line and column", "[scene][errors]") {
                           "expected string literal");
 }
 
+TEST_CASE("a key written twice is refused with its JSON path", "[scene][errors]") {
+  const fs::path file = fixtures() / "duplicate_key.json";
+  REQUIRE(scene_error([&] { haptic::load_scene(file); }) ==
+          file.string() + ": objects.1.material.stiffness: duplicate key (JSON would keep only the "
+                          "last value)");
+}
+
 TEST_CASE("a missing scene file is named with the system's reason", "[scene][errors]") {
   const fs::path file = fixtures() / "no_such_scene.json";
   REQUIRE(scene_error([&] { haptic::load_scene(file); }) ==

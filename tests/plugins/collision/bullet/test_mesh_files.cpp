@@ -110,20 +110,27 @@ TEST_CASE("mesh file errors name the object and the file", "[bullet]") {
   CHECK_THROWS_WITH(make({mesh_object(bad, 1.0)}), Catch::Contains("unknown mesh format"));
 }
 
-TEST_CASE("own AABB tree and Bullet's BVH give the same contacts", "[bullet]") {
-  const auto mesh = uv_sphere(0.05, 23, 23);  // 1,058 triangles, as CHAI3D's small case
-  auto own = make_mesh_backend(mesh, 1000.0, false);
-  auto bt = make_mesh_backend(mesh, 1000.0, true);
+TEST_CASE("own AABB tree (with neighbourhoods) and Bullet's BVH give the same contacts", "[bullet]") {
+  // A sphere (convex) and the torus (saddles: two-plane constraints), slow
+  // slides and fast in-and-out motion (tree fallbacks).
+  const auto torus = plugins::bullet::load_mesh(haptic::test::source_dir() / "scenes" / "meshes" / "torus.obj");
+  for (const auto* mesh : {&torus, static_cast<const plugins::bullet::MeshData*>(nullptr)}) {
+  const auto data = mesh ? *mesh : uv_sphere(0.05, 71, 71);
+  auto own = make_mesh_backend(data, 1000.0, false);
+  auto bt = make_mesh_backend(data, 1000.0, true);
   Contact a[3], b[3];
-  for (int i = 0; i <= 2000; ++i) {
+  for (int i = 0; i <= 6000; ++i) {
     const double s = i / 1000.0;
-    const double r = 0.049 + 0.002 * std::sin(7.0 * s);
-    const Eigen::Vector3d h(r * std::cos(s) * std::cos(3 * s), r * std::sin(s), r * std::cos(s) * std::sin(3 * s));
+    const double r = (mesh ? 0.052 : 0.049) + 0.004 * std::sin(7.0 * s) + (i % 500 < 20 ? 0.01 : 0.0);
+    const Eigen::Vector3d h(r * std::cos(s) * std::cos(3 * s), (mesh ? 0.3 : 1.0) * r * std::sin(s),
+                            r * std::cos(s) * std::sin(3 * s));
     const std::size_t na = own->query(h, a), nb = bt->query(h, b);
     REQUIRE(na == nb);
     for (std::size_t k = 0; k < na; ++k) {
       REQUIRE(std::abs(a[k].depth_m - b[k].depth_m) < 1e-12);
       REQUIRE((a[k].normal_world - b[k].normal_world).norm() < 1e-12);
     }
+    REQUIRE((own->proxy_position() - bt->proxy_position()).norm() < 1e-12);
+  }
   }
 }

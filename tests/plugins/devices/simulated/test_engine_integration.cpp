@@ -70,7 +70,8 @@ TEST_CASE("bench: simulation speed of the flat wall with a hand operator", "[.be
   haptic::bench::SimulationSpeedOptions o;
   o.repeats = 5;
   const auto s = haptic::bench::measure_simulation_speed(scene, haptic::test::registry(), o);
-  std::printf("flat_wall_hand: %.0fx real time (median %.0fx), %.0f ns per tick, %zu ticks\n",
-              s.x_realtime, s.median_x_realtime, s.ns_per_tick, s.ticks);
+  std::printf("flat_wall_hand: %.0fx real time (median %.0fx), %.0f ns per tick, %zu ticks; "
+              "thread CPU time: %.0fx, %.0f ns per tick\n",
+              s.x_realtime, s.median_x_realtime, s.ns_per_tick, s.ticks, s.cpu_x_realtime, s.cpu_ns_per_tick);
   CHECK(s.x_realtime > 0.0);
 }

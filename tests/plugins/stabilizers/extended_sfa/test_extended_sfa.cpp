@@ -19,7 +19,7 @@ namespace {
 
 SfaParameters parameters(const nlohmann::json& section, const DeviceInfo& dev) {
   const Config c =
-      validate_config(section, sfa_keys().data(), sfa_keys().size(), "test.json: stabilizer", "extended_sfa");
+      validate_config(section, extended_sfa_keys().data(), extended_sfa_keys().size(), "test.json: stabilizer", "extended_sfa");
   PluginContext ctx;
   ctx.config = &c;
   ctx.device = &dev;
@@ -128,15 +128,23 @@ TEST_CASE("extended_sfa runs SFA from the second pressing path", "[extended_sfa]
   CHECK(f2 - f == Approx(p.kv_N_per_m * q));
 }
 
-TEST_CASE("extended_sfa starts each contact from free space again", "[extended_sfa]") {
+TEST_CASE("extended_sfa gives k_de to a contact from free space, k_v to a bounce", "[extended_sfa]") {
   const DeviceInfo dev = test::phantom_like();
   const double q = dev.encoder_resolution_m;
-  SfaStabilizer s(parameters(nlohmann::json::object(), dev));
+  const SfaParameters p = parameters({{"free_space_time", "50 ms"}}, dev);
+  REQUIRE(p.free_space_time_s == Approx(0.05));
+  SfaStabilizer s(p);
   ScriptedWall wall({5000.0, 0.0, 0.0});
   for (int n = 1; n <= 40; ++n) s.compute(wall.tick(n * q));
-  // Leave fast, far past the shifted boundary.
-  s.compute(wall.tick(-20e-3));
+  // Leave fast, far past the shifted boundary, and come back 40 ms later: a
+  // bounce of the same touch, rendered on SFA's k_v line without offset.
+  for (int n = 0; n < 40; ++n) CHECK(s.compute(wall.tick(-20e-3)).y() == 0.0);
   CHECK(test::signal(s, "contacts") == 0.0);
+  CHECK(s.compute(wall.tick(q)).y() == Approx(p.kv_N_per_m * q));
+  CHECK(test::signal(s, "phase") == static_cast<double>(SfaPhase::pressing));
+  CHECK(test::signal(s, "offset_N") == 0.0);
+  // Away for longer than free_space_time: a new contact from free space.
+  for (int n = 0; n < 60; ++n) s.compute(wall.tick(-20e-3));
   CHECK(s.compute(wall.tick(q)).y() == Approx(5000.0 * q));
   CHECK(test::signal(s, "phase") == static_cast<double>(SfaPhase::first_press));
 }

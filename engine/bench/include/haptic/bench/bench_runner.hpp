@@ -41,6 +41,10 @@ struct SharedRegistry {
   std::mutex mutex;
 };
 
+// The plugin of a stabilizer label: settings[label]["plugin"], else the label
+// itself (so that one plugin can be benchmarked in several configurations).
+std::string plugin_of(const std::string& label, const nlohmann::json& settings);
+
 // The scene of one run: stiffness on every object (when not NaN), the
 // stabilizer replaced (dropped keys returned in `dropped`), its extra
 // settings merged, the seed offset added.

@@ -16,16 +16,18 @@ struct HoldWindow {
 };
 
 struct HoldWindowOptions {
-  double settle_s = 0.3;       // skipped at the start of each scripted hold
+  double settle_s = 0.3;       // skipped at the start of each scripted contact phase
   double min_length_s = 0.3;   // shorter holds are not judged
   double push_settle_s = 0.5;  // unscripted operator: judged from first contact + this
 };
 
-// Windows where the operator means to stay in contact and hold still:
-// - scripted hand (trace.operator_segment filled): every run of ticks in one
-//   of `hold_segments` (the script's "hold" segments and the index past the
-//   end, where the reference holds still), minus settle_s at its start,
-//   kept when at least min_length_s long and touching at its first tick;
+// Windows where the operator means to stay in contact, holding still or
+// moving slowly:
+// - scripted hand (trace.operator_segment filled): every maximal run of
+//   ticks whose segment is in `hold_segments` (the runner gives the script's
+//   press, hold, cycles and drag segments and the index past the end, where
+//   the reference holds still), from its first touching tick + settle_s
+//   (the impact) to its end, kept when at least min_length_s long;
 // - otherwise: from the first contact + push_settle_s to the end.
 std::vector<HoldWindow> hold_windows(const ContactTrace& trace, const std::set<int>& hold_segments,
                                      const HoldWindowOptions& options = {});

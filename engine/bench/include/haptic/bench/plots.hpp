@@ -34,6 +34,7 @@ class PlotWriter {
   struct Group {
     std::string scene, title, stem;
     double desired_N_per_m = 0;
+    double duration_s = 10;
     std::vector<Entry> entries;
   };
   std::filesystem::path dir_;

@@ -33,9 +33,9 @@ std::vector<ContactOnset> contact_onsets(const ContactTrace& trace, std::span<co
 double rate_hardness(std::span<const ContactOnset> onsets, int object = -1);
 
 // Running rate-hardness for plots: on pressing-path ticks, the least-squares
-// df/de over the path's last `window_s`, once e moved at least two counts
-// there; NaN elsewhere.
+// df/de over the path's last `window_s` (from the path start when shorter),
+// once e moved at least three encoder counts there; NaN elsewhere.
 std::vector<double> rate_hardness_series(const ContactTrace& trace, std::span<const PressingPath> paths,
-                                         double window_s = 0.02);
+                                         double window_s = 0.1);
 
 }  // namespace haptic::bench

@@ -61,7 +61,7 @@ struct RunMetrics {
 };
 
 // The scene context the metrics need: desired stiffness and name of every
-// object, and which operator segments are holds.
+// object, and which operator segments are contact phases (see hold_windows).
 struct MetricsContext {
   std::vector<double> desired_stiffness;  // per object, N/m
   std::vector<std::string> object_names;

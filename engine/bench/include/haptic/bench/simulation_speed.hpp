@@ -20,6 +20,10 @@ struct SimulationSpeed {
   double x_realtime = 0.0;         // simulated_s / best_wall_s
   double median_x_realtime = 0.0;  // over the repeats
   double ns_per_tick = 0.0;        // best_wall_s / ticks
+  // The same from the thread's CPU time (robust on a loaded machine, where
+  // wall time also counts the time other processes held the core).
+  double cpu_x_realtime = 0.0;     // best over the repeats
+  double cpu_ns_per_tick = 0.0;
 };
 
 // Builds the scene's engine `repeats` times and runs each for simulated_s.

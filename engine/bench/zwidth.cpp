@@ -1,0 +1,226 @@
+#include "haptic/bench/zwidth.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/plots.hpp"
+#include "haptic/bench/progress_bar.hpp"
+#include "haptic/bench/table.hpp"
+#include "haptic/units.hpp"
+
+namespace haptic::bench {
+namespace {
+
+double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+double si_or(const nlohmann::json& spec, const char* key, const char* unit, double fallback) {
+  if (!spec.contains(key)) return fallback;
+  return to_si(spec[key], unit, std::string("operator.") + key);
+}
+
+}  // namespace
+
+nlohmann::json randomized_operator(const nlohmann::json& spec, int index, double spread) {
+  if (index == 0 || !spec.is_object() || spec.value("type", "") != "hand") return spec;
+  nlohmann::json out = spec;
+  std::mt19937_64 rng(0x5eedULL + static_cast<std::uint64_t>(index));
+  auto scale = [&] { return std::exp((2.0 * unit_uniform(rng) - 1.0) * std::log(spread)); };
+  // Defaults of the hand operator (docs/operators.md).
+  out["mass"] = si_or(spec, "mass", "kg", 0.3) * scale();
+  out["grip_stiffness"] = si_or(spec, "grip_stiffness", "N/m", 300.0) * scale();
+  out["grip_damping"] = si_or(spec, "grip_damping", "N*s/m", 0.3) * scale();
+  return out;
+}
+
+std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry& registry, const ZWidthOptions& o) {
+  SharedRegistry shared{registry, {}};
+  std::vector<std::string> devices = o.devices;
+  if (devices.empty()) devices.push_back("");
+  struct Task {
+    std::size_t device;
+    std::string stabilizer;
+    double damping;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t d = 0; d < devices.size(); ++d)
+    for (const auto& s : o.stabilizers)
+      for (double b : o.damping) tasks.push_back({d, s, b});
+  std::vector<Scene> bases;
+  for (const auto& d : devices) {
+    auto ov = o.overrides;
+    if (!d.empty()) ov.push_back("device.profile=" + d);
+    bases.push_back(load_scene(file, ov));
+  }
+  std::vector<ZWidthCell> cells(tasks.size());
+  ProgressBar progress(tasks.size(), "zwidth", o.progress);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      const Task& t = tasks[i];
+      Scene base = bases[t.device];
+      for (auto& obj : base.objects) obj.material.damping_N_s_per_m = t.damping;
+      ZWidthCell& c = cells[i];
+      c.stabilizer = t.stabilizer;
+      c.damping_N_s_per_m = t.damping;
+      // Stable for every randomized operator at stiffness k?
+      auto stable = [&](double k) {
+        for (int op = 0; op < o.operators; ++op) {
+          Scene s = base;
+          s.operator_spec = randomized_operator(base.operator_spec, op, o.operator_spread);
+          const RunSpec spec{0, 0, t.stabilizer, k, op};
+          const Scene run_scene = scene_for_run(s, spec, o.settings, shared);
+          const RunOutcome out = simulate(run_scene, shared, false, {}, o.duration_s);
+          ++c.runs;
+          if (c.device.empty()) {
+            c.device = out.device_model;
+            // Colgate & Schenkel: b_m > K T / 2 + |B|.
+            const double bm = run_scene.device.config.value("damping", nlohmann::json()).is_null()
+                                  ? std::numeric_limits<double>::quiet_NaN()
+                                  : to_si(run_scene.device.config["damping"], "N*s/m", "device.damping");
+            c.passivity_bound_N_per_m = std::max(0.0, 2.0 * (bm - std::abs(t.damping)) * (1.0 / out.trace.period_s));
+          }
+          if (!out.metrics.stable) {
+            c.note = out.metrics.stability_reason;
+            return false;
+          }
+        }
+        return true;
+      };
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      double lo = o.k_min_N_per_m, hi = o.k_max_N_per_m;
+      if (stable(hi)) {
+        c.k_stable_N_per_m = hi;
+        c.k_unstable_N_per_m = nan;
+      } else if (!stable(lo)) {
+        c.k_stable_N_per_m = nan;
+        c.k_unstable_N_per_m = lo;
+      } else {
+        std::string note_hi = c.note;
+        for (int step = 0; step < o.steps; ++step) {
+          const double mid = std::sqrt(lo * hi);
+          if (stable(mid)) lo = mid;
+          else {
+            hi = mid;
+            note_hi = c.note;
+          }
+        }
+        c.k_stable_N_per_m = lo;
+        c.k_unstable_N_per_m = hi;
+        c.note = note_hi;
+      }
+      progress.advance();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(tasks.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& th : threads) th.join();
+  progress.finish();
+  return cells;
+}
+
+namespace {
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+}  // namespace
+
+nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& o) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& c : cells)
+    list.push_back({{"device", c.device},
+                    {"stabilizer", c.stabilizer},
+                    {"virtual_damping", c.damping_N_s_per_m},
+                    {"k_max", num(c.k_stable_N_per_m)},
+                    {"k_unstable", num(c.k_unstable_N_per_m)},
+                    {"passivity_bound", num(c.passivity_bound_N_per_m)},
+                    {"runs", c.runs},
+                    {"unstable_reason", c.note}});
+  return {{"zwidth", {{"operators", o.operators},
+                      {"k_min", o.k_min_N_per_m},
+                      {"k_max", o.k_max_N_per_m},
+                      {"steps", o.steps},
+                      {"operator_spread", o.operator_spread}}},
+          {"cells", list}};
+}
+
+std::string zwidth_table(const std::vector<ZWidthCell>& cells) {
+  Table t({"device", "stabilizer", "B [N*s/m]", "K_max [N/mm]", "unstable at [N/mm]", "2(b_m-B)/T [N/mm]", "runs"});
+  for (const auto& c : cells) {
+    std::string k = std::isnan(c.k_stable_N_per_m) ? "< " + fixed(c.k_unstable_N_per_m * 1e-3, 2)
+                    : std::isnan(c.k_unstable_N_per_m) ? ">= " + fixed(c.k_stable_N_per_m * 1e-3, 2)
+                                                       : fixed(c.k_stable_N_per_m * 1e-3, 2);
+    t.add_row({c.device, c.stabilizer, fixed(c.damping_N_s_per_m, 2), k, fixed(c.k_unstable_N_per_m * 1e-3, 2),
+               fixed(c.passivity_bound_N_per_m * 1e-3, 2), std::to_string(c.runs)});
+  }
+  return t.render();
+}
+
+std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells,
+                                                const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir / "data");
+  std::map<std::string, std::vector<const ZWidthCell*>> by_device;
+  for (const auto& c : cells) by_device[c.device].push_back(&c);
+  std::vector<fs::path> made;
+  for (const auto& [device, list] : by_device) {
+    std::string stem = "zwidth_" + device;
+    for (auto& ch : stem)
+      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    std::vector<std::string> stabs;
+    for (auto* c : list)
+      if (std::find(stabs.begin(), stabs.end(), c->stabilizer) == stabs.end()) stabs.push_back(c->stabilizer);
+    const fs::path data = dir / "data" / (stem + ".dat");
+    {
+      std::ofstream d(data);
+      d << "# one block per stabilizer: B_N_s_per_m K_max_N_per_mm K_unstable_N_per_mm bound_N_per_mm\n";
+      for (const auto& s : stabs) {
+        d << "# " << s << "\n";
+        for (auto* c : list)
+          if (c->stabilizer == s) {
+            const double ks = std::isnan(c->k_stable_N_per_m) ? 0.0 : c->k_stable_N_per_m * 1e-3;
+            d << c->damping_N_s_per_m << " " << ks << " "
+              << (std::isnan(c->k_unstable_N_per_m) ? ks : c->k_unstable_N_per_m * 1e-3) << " "
+              << c->passivity_bound_N_per_m * 1e-3 << "\n";
+          }
+        d << "\n\n";
+      }
+    }
+    const bool single_b = list.size() == stabs.size();
+    for (const char* kind : {"png", "svg"}) {
+      const fs::path script = dir / "data" / (stem + "_" + kind + ".gp");
+      const fs::path out = dir / (stem + "." + kind);
+      std::ofstream s(script);
+      s << "set terminal " << (std::string(kind) == "png" ? "pngcairo" : "svg") << " size 1000,600 font 'Sans,11'\n"
+        << "set output '" << out.string() << "'\nset termoption noenhanced\nset grid\nset logscale y\n"
+        << "set ylabel 'largest stable K [N/mm]'\nset title 'Z-width on " << device
+        << " (bars: stable .. unstable bracket)'\n";
+      if (single_b) {
+        s << "set style fill solid 0.6\nset boxwidth 0.6\nset xrange [-0.5:" << stabs.size() - 0.5 << "]\n"
+          << "set yrange [0.05:*]\nset key top left\nset xtics (";
+        for (std::size_t i = 0; i < stabs.size(); ++i) s << (i ? ", " : "") << "'" << stabs[i] << "' " << i;
+        s << ") rotate by -30\nplot '" << data.string() << "' using (column(-2)):2 with boxes title 'K_max', '' using (column(-2)):2:2:3 with yerrorbars lc rgb 'black' pt 0 title 'bracket', '' using (column(-2)):4 with points pt 5 ps 1.5 title '2(b_m - B)/T'\n";
+      } else {
+        s << "set xlabel 'virtual damping B [N*s/m]'\nset key outside right\nplot ";
+        for (std::size_t i = 0; i < stabs.size(); ++i)
+          s << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints lw 2 title '"
+            << stabs[i] << "'";
+        s << ", '" << data.string() << "' index 0 using 1:4 with lines dt 2 lc rgb 'black' title '2(b_m - B)/T'\n";
+      }
+      s.close();
+      run_gnuplot(script);
+      made.push_back(out);
+    }
+  }
+  return made;
+}
+
+}  // namespace haptic::bench

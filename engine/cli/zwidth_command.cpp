@@ -1,0 +1,100 @@
+// haptic zwidth SCENE: each stabilizer's largest stable stiffness on each
+// device profile (and over virtual damping, the stable (K, B) region), by
+// bisection over randomized operators.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/zwidth.hpp"
+#include "haptic/errors.hpp"
+#include "haptic/units.hpp"
+
+namespace haptic::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+double quantity(const std::string& text, const char* unit, const char* option) {
+  try {
+    return to_si(nlohmann::json(text), unit, option);
+  } catch (const std::exception& e) {
+    throw Error(std::string(option) + " \"" + text + "\": " + e.what());
+  }
+}
+
+void setup(CLI::App& app) {
+  auto* cmd = app.add_subcommand("zwidth",
+                                 "Largest stable stiffness of each stabilizer per device profile (Z-width), by "
+                                 "bisection over randomized operators");
+  struct Options {
+    SceneOptions scene;
+    std::string stabilizers, devices, damping = "0", k_min = "0.1 N/mm", k_max = "50 N/mm", json, plots;
+    int operators = 3, steps = 8, jobs = 0;
+    double duration_s = 0;
+    double spread = 1.5;
+    bool no_progress = false;
+  };
+  auto o = std::make_shared<Options>();
+  add_scene_options(*cmd, o->scene);
+  cmd->add_option("--stabilizers", o->stabilizers, "Comma-separated stabilizers (default: the scene's _bench list)");
+  cmd->add_option("--devices", o->devices,
+                  "Comma-separated device profiles (default: the scene's), e.g. phantom_premium_1_5,phantom_omni");
+  cmd->add_option("--damping", o->damping,
+                  "Virtual damping B of the objects, a list in N*s/m (\"0,0.2,0.4\"): the (K, B) region");
+  cmd->add_option("--operators", o->operators, "Randomized operators that must all be stable (default 3)");
+  cmd->add_option("--spread", o->spread, "Operator randomization: hand mass, grip stiffness and damping x [1/s, s]");
+  cmd->add_option("--k-min", o->k_min, "Lower end of the search (default 0.1 N/mm)");
+  cmd->add_option("--k-max", o->k_max, "Upper end of the search (default 50 N/mm)");
+  cmd->add_option("--steps", o->steps, "Bisection steps in log K (default 8)");
+  cmd->add_option("--duration", o->duration_s, "Seconds simulated per run (default: the scene's)");
+  cmd->add_option("--jobs,-j", o->jobs, "Parallel searches (default: the number of cores)");
+  cmd->add_option("--json", o->json, "Write the result (SI units) to this file")->type_name("FILE");
+  cmd->add_option("--plots", o->plots, "Draw PNG and SVG figures into this directory")->type_name("DIR");
+  cmd->add_flag("--no-progress", o->no_progress, "No progress bar");
+  cmd->callback([o] {
+    PluginRegistry& reg = registry(o->scene);
+    const bench::BenchScene b = bench::load_bench_scene(o->scene.scene, o->scene.overrides);
+    for (const auto& dir : b.scene.plugin_paths) reg.add_search_dir(dir);
+    bench::ZWidthOptions z;
+    z.settings = b.bench.value("settings", nlohmann::json::object());
+    if (!o->stabilizers.empty()) z.stabilizers = split(o->stabilizers);
+    else if (b.bench.contains("stabilizers")) z.stabilizers = b.bench["stabilizers"].get<std::vector<std::string>>();
+    else z.stabilizers = {b.scene.stabilizer.plugin};
+    for (const auto& s : z.stabilizers) reg.get(PluginKind::stabilizer, bench::plugin_of(s, z.settings));
+    z.devices = split(o->devices);
+    z.damping.clear();
+    for (const auto& d : split(o->damping)) z.damping.push_back(quantity(d, "N*s/m", "--damping"));
+    z.operators = std::max(1, o->operators);
+    z.operator_spread = std::max(1.0, o->spread);
+    z.k_min_N_per_m = quantity(o->k_min, "N/m", "--k-min");
+    z.k_max_N_per_m = quantity(o->k_max, "N/m", "--k-max");
+    if (!(z.k_min_N_per_m > 0 && z.k_max_N_per_m > z.k_min_N_per_m)) throw Error("zwidth: need 0 < --k-min < --k-max");
+    z.steps = std::max(0, o->steps);
+    z.duration_s = o->duration_s;
+    z.overrides = o->scene.overrides;
+    z.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    z.progress = !o->no_progress;
+    const auto cells = bench::zwidth(o->scene.scene, reg, z);
+    std::fputs(bench::zwidth_table(cells).c_str(), stdout);
+    if (!o->json.empty()) std::ofstream(o->json) << bench::zwidth_json(cells, z).dump(2) << "\n";
+    if (!o->plots.empty()) {
+      const auto files = bench::zwidth_plots(cells, o->plots);
+      std::printf("plots: %zu figure(s) in %s\n", files.size(), o->plots.c_str());
+    }
+  });
+}
+
+const CommandRegistration registration{&setup};
+
+}  // namespace
+}  // namespace haptic::cli

@@ -1,0 +1,2 @@
+haptic_add_test(NAME test_bench_metrics SOURCES test_metrics.cpp LIBRARIES haptic::bench)
+haptic_add_test(NAME test_bench_runner SOURCES test_runner.cpp LIBRARIES haptic::bench)
