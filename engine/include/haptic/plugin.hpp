@@ -58,9 +58,12 @@ using DescriptorFunction = const PluginDescriptor*();
 }  // namespace haptic
 
 // In a plugin's source: HAPTIC_EXPORT_PLUGIN(function) where `function`
-// returns `const haptic::PluginDescriptor*`. A plugin built as a static
-// library for embedding (HAPTIC_STATIC_PLUGIN) exports nothing; the
-// application passes the function to PluginRegistry::register_static().
+// returns `const haptic::PluginDescriptor*`. Plugins of this tree are built
+// by haptic_add_plugin (cmake/HapticPlugin.cmake), which compiles them with
+// HAPTIC_STATIC_PLUGIN (so the macro exports nothing) and generates the
+// export for the loadable file itself; the macro is for plugins built
+// another way. A statically linked plugin exports nothing: the application
+// passes the function to PluginRegistry::register_static().
 #ifdef HAPTIC_STATIC_PLUGIN
 #define HAPTIC_EXPORT_PLUGIN(function)
 #else

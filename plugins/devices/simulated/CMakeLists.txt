@@ -9,5 +9,4 @@ haptic_add_plugin(NAME simulated KIND device SOURCES
   hand_script.cpp
   hand_operator.cpp)
 # The inner loop of every simulated run: worth -O3 whatever the build type.
-target_compile_options(haptic_device_simulated PRIVATE -O3)
-target_compile_options(haptic_device_simulated_static PRIVATE -O3)
+target_compile_options(haptic_device_simulated_objects PRIVATE -O3)
