@@ -93,7 +93,6 @@ void Engine::zero_and_disable() noexcept {
     device_->write(Eigen::Vector3d::Zero());
   } catch (...) {
   }
-  last_.applied_force_N.setZero();
   if (!forces_off_) device_->disable_forces();
   forces_off_ = true;
 }

@@ -183,6 +183,11 @@ double to_si(const nlohmann::json& value, std::string_view unit, const std::stri
     throw UnitError(where + ": expected " + with_article(describe_dimension(expected)) +
                     ", found \"" + text + "\" (" +
                     with_article(describe_dimension(q.quantity.dimension)) + ")");
+  // "nan" parses as a number but is never a quantity: it would reach the
+  // device as a NaN position or force.
+  if (std::isnan(q.quantity.si))
+    throw UnitError(where + ": expected " + with_article(describe_dimension(expected)) +
+                    ", found \"" + text + "\" (not a number)");
   return q.quantity.si;
 }
 

@@ -123,3 +123,13 @@ TEST_CASE("to_si checks the dimension against the expected unit", "[units]") {
   CHECK(unit_error([] { haptic::to_si(json("5 furlongs"), "m", "a.json: x"); }) ==
         "a.json: x: cannot read the unit of \"5 furlongs\": unknown unit \"furlongs\"");
 }
+
+TEST_CASE("NaN is refused as a quantity", "[units]") {
+  try {
+    haptic::to_si(nlohmann::json("nan mm"), "m", "scene.json: device.initial_position.1");
+    FAIL("no error");
+  } catch (const haptic::UnitError& e) {
+    CHECK(std::string(e.what()) ==
+          "scene.json: device.initial_position.1: expected a length (m), found \"nan mm\" (not a number)");
+  }
+}
