@@ -32,11 +32,14 @@ Eigen::Vector3d TdpaStabilizer::compute(const TickInput& in) noexcept {
   }
   if (in.contacts.empty() && p_.reset_in_free_space && energy_ > 0.0) energy_ = 0.0;
 
-  // Controller.
+  // Controller. It acts only while the VE port is connected (in contact): in
+  // free space the VE outputs no force, which is passive whatever E holds, so
+  // a deficit left at the exit is kept for the next contact instead of
+  // being dissipated as a drag on the free hand.
   const double deficit = p_.predictive ? -(energy_ - u_ve.dot(d)) : -energy_;
   double alpha = 0.0;
   const Eigen::Vector3d v = d / T;
-  if (deficit > 0.0) {
+  if (deficit > 0.0 && !in.contacts.empty()) {
     const double v2 = std::max(v.squaredNorm(), p_.velocity_floor_m_per_s * p_.velocity_floor_m_per_s);
     alpha = std::min(deficit / (T * v2), p_.max_damping_N_s_per_m);
   }

@@ -103,9 +103,14 @@ TEST_CASE("tdpa clamps alpha, floors v^2 and keeps a negative energy", "[tdpa]")
   }
   CHECK(most == Approx(75.0));
   const double deficit = test::signal(*s, "observed_energy_J");
-  // Out of contact a negative energy stays (never reset while negative).
-  s->compute(wall.tick(-1e-3, applied));
-  if (deficit < 0) CHECK(test::signal(*s, "observed_energy_J") < 0.0);
+  // Out of contact a negative energy stays (never reset while negative),
+  // and the controller adds no drag on the free hand.
+  REQUIRE(deficit < 0);
+  applied = s->compute(wall.tick(-1e-3, applied));
+  applied = s->compute(wall.tick(-2e-3, applied));
+  CHECK(test::signal(*s, "observed_energy_J") < 0.0);
+  CHECK(applied.isZero());
+  CHECK(test::signal(*s, "pc_damping_N_s_per_m") == 0.0);
 
   // v^2 floor: at rest with a deficit, alpha = -E/(T*v_min^2), v_min = 30 mm/s.
   auto r = test::load_stabilizer("tdpa", {{"controller", "reactive"}, {"max_damping", "1e6 N*s/m"}}, dev);
