@@ -1,6 +1,9 @@
 #include "simulated_device.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <limits>
+#include <thread>
 
 #include "haptic/errors.hpp"
 #include "prescribed_motion.hpp"
@@ -65,7 +68,8 @@ bool SimulatedDevice::read(DeviceState& out) noexcept {
   out.position_m = sensor_.position();
   out.velocity_m_per_s = sensor_.velocity();
   out.buttons = 0;
-  out.time_s = t_;
+  out.time_s = std::min(t_, params_.fault_freeze_at_s);
+  if (t_ >= params_.fault_nan_position_at_s) out.position_m.y() = std::numeric_limits<double>::quiet_NaN();
   return true;
 }
 
@@ -76,6 +80,8 @@ bool SimulatedDevice::write(const Eigen::Vector3d& force_N) noexcept {
     return false;
   }
   delay_.push(forces_ ? force_N : Eigen::Vector3d::Zero());
+  if (t_ >= params_.fault_slow_write_at_s && t_ < params_.fault_slow_write_at_s + params_.fault_slow_write_for_s)
+    std::this_thread::sleep_for(std::chrono::duration<double, std::micro>(params_.fault_slow_write_us));
   return true;
 }
 

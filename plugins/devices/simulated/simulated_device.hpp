@@ -10,6 +10,7 @@
 // operator, from the seed.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,12 @@ struct SimulatedDeviceParams {
   int substeps = 8;                        // exact pieces per sample
   double thermal_time_constant_s = 10.0;   // continuous-force model
   double velocity_cutoff_Hz = 0.0;         // velocity estimate low-pass (0 = raw difference)
+  // Fault injection (tests of the safety layer), device time in s; inf = never.
+  double fault_nan_position_at_s = std::numeric_limits<double>::infinity();  // read() reports NaN
+  double fault_freeze_at_s = std::numeric_limits<double>::infinity();        // time stamp stops (stuck)
+  double fault_slow_write_at_s = std::numeric_limits<double>::infinity();    // write() takes long ...
+  double fault_slow_write_for_s = 0.0;                                       // ... for this long
+  double fault_slow_write_us = 0.0;                                          // ... this much per call
 };
 
 // Cumulative energies since the start (or reset), J. Balance:

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "haptic/device_profile.hpp"
 #include "haptic/errors.hpp"
@@ -13,6 +14,7 @@ namespace {
 using haptic::ConfigKey;
 using haptic::ConfigType;
 
+constexpr double kNever = std::numeric_limits<double>::infinity();
 constexpr std::array kKeys{
     ConfigKey{"initial_position", ConfigType::vector3, "m", "[0, 0, 0]", "true handle position at t = 0"},
     ConfigKey{"initial_velocity", ConfigType::vector3, "m/s", "[0, 0, 0]", "true handle velocity at t = 0"},
@@ -22,6 +24,17 @@ constexpr std::array kKeys{
               "continuous-force model: low-pass time constant of |F|^2 (docs/operators.md)", 1e-3, 1e6},
     ConfigKey{"velocity_filter", ConfigType::quantity, "Hz", "0 Hz",
               "first-order cutoff of the velocity estimate (0 = raw backward difference)", 0.0, 1e6},
+    // Fault injection, for tests of the engine's safety layer on this device.
+    ConfigKey{"fault_nan_position_at", ConfigType::quantity, "s", "inf",
+              "fault injection: from this device time on, read() reports a NaN position", 0.0, kNever},
+    ConfigKey{"fault_freeze_at", ConfigType::quantity, "s", "inf",
+              "fault injection: from this device time on, the time stamp stops (a stuck device)", 0.0, kNever},
+    ConfigKey{"fault_slow_write_at", ConfigType::quantity, "s", "inf",
+              "fault injection: from this device time on, write() blocks (an overrun burst)", 0.0, kNever},
+    ConfigKey{"fault_slow_write_for", ConfigType::quantity, "s", "0 s",
+              "fault injection: how long (device time) write() blocks", 0.0, kNever},
+    ConfigKey{"fault_slow_write", ConfigType::quantity, "s", "0 s",
+              "fault injection: how long each blocked write() takes (wall time)", 0.0, 1.0},
 };
 
 std::unique_ptr<haptic::Device> create(const haptic::PluginContext& context) {
@@ -51,6 +64,11 @@ std::unique_ptr<SimulatedDevice> make_simulated_device(const haptic::PluginConte
   p.substeps = static_cast<int>(c.integer("substeps"));
   p.thermal_time_constant_s = c.number("thermal_time_constant");
   p.velocity_cutoff_Hz = c.number("velocity_filter");
+  p.fault_nan_position_at_s = c.number("fault_nan_position_at");
+  p.fault_freeze_at_s = c.number("fault_freeze_at");
+  p.fault_slow_write_at_s = c.number("fault_slow_write_at");
+  p.fault_slow_write_for_s = c.number("fault_slow_write_for");
+  p.fault_slow_write_us = c.number("fault_slow_write") * 1e6;
   const std::string where = context.operator_where.empty() ? "operator" : context.operator_where;
   auto op = make_operator(context.operator_spec, where, p.initial_position_m, context.seed);
   return std::make_unique<SimulatedDevice>(p, std::move(op), context.seed);
