@@ -1,6 +1,8 @@
 #include "hand_script.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace haptic::plugins::simulated {
@@ -34,6 +36,10 @@ void HandScript::begin_segment() noexcept {
   drag_piece_ = 0;
   delta_.setZero();
   duration_ = 0.0;
+  travel_ = 0.0;
+  turn_tau_ = 0.0;
+  heading_ = 1;
+  cycles_done_ = 0;
   if (finished()) return;
   const ScriptSegment& s = segments_[index_];
   using K = ScriptSegment::Kind;
@@ -49,6 +55,10 @@ void HandScript::begin_segment() noexcept {
     case K::press_force:
       // Runs until sense() ends it, at most until depth_m.
       duration_ = s.speed_m_per_s > 0.0 ? s.depth_m / s.speed_m_per_s : 0.0;
+      break;
+    case K::force_cycles:
+      // Runs until sense() has counted its cycles; a zero count ends at once.
+      duration_ = s.count > 0 ? std::numeric_limits<double>::infinity() : 0.0;
       break;
     case K::hold:
     case K::cycles:
@@ -81,6 +91,13 @@ void HandScript::local(double tau, Eigen::Vector3d& x, Eigen::Vector3d& v) const
       x += s.direction * (s.speed_m_per_s * tau);
       v = s.direction * s.speed_m_per_s;
       break;
+    case K::force_cycles: {
+      // Never farther than depth_m in or back from the segment's start.
+      const double d = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau - turn_tau_), -s.depth_m, s.depth_m);
+      x += s.direction * d;
+      if (std::abs(d) < s.depth_m) v = s.direction * (heading_ * s.speed_m_per_s);
+      break;
+    }
     case K::hold:
       break;
     case K::cycles: {
@@ -144,14 +161,39 @@ void HandScript::sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noe
   advance_to(t_s);
   if (finished()) return;
   const ScriptSegment& s = segments_[index_];
+  const double pressing_N = force_on_handle_N.dot(s.direction);
+  if (s.kind == ScriptSegment::Kind::force_cycles) {
+    turn_force_cycles(t_s - t0_, pressing_N);
+    return;
+  }
   if (s.kind != ScriptSegment::Kind::press_force) return;
-  if (force_on_handle_N.dot(s.direction) < s.force_N) return;
+  if (pressing_N < s.force_N) return;
   Eigen::Vector3d here, v;
   local(t_s - t0_, here, v);
   start_ = here;
   t0_ = t_s;
   ++index_;
   begin_segment();
+}
+
+}  // namespace haptic::plugins::simulated
+
+namespace haptic::plugins::simulated {
+
+void HandScript::turn_force_cycles(double tau_s, double pressing_N) noexcept {
+  const ScriptSegment& s = segments_[index_];
+  const bool turn = heading_ > 0 ? pressing_N >= s.force_N : pressing_N <= s.low_force_N;
+  if (!turn) return;
+  travel_ = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau_s - turn_tau_), -s.depth_m, s.depth_m);
+  turn_tau_ = tau_s;
+  if (heading_ < 0 && ++cycles_done_ >= s.count) {
+    start_ += s.direction * travel_;
+    t0_ += tau_s;
+    ++index_;
+    begin_segment();
+    return;
+  }
+  heading_ = -heading_;
 }
 
 }  // namespace haptic::plugins::simulated

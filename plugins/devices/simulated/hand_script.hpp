@@ -2,8 +2,9 @@
 // The scripted reference a hand operator tracks: a list of segments run one
 // after the other (docs/operators.md). Each segment starts where the previous
 // one ended. Time-based segments end after their duration; a press to a
-// force ends when the hand feels that force on the handle. After the last
-// segment the reference holds still.
+// force ends when the hand feels that force on the handle, and force cycles
+// (press to a force, ease off to a lower one, again) end after their count.
+// After the last segment the reference holds still.
 #include <cstddef>
 #include <vector>
 
@@ -12,18 +13,20 @@
 namespace haptic::plugins::simulated {
 
 struct ScriptSegment {
-  enum class Kind { move, press_depth, press_force, hold, cycles, tap, drag };
+  enum class Kind { move, press_depth, press_force, hold, cycles, force_cycles, tap, drag };
   Kind kind = Kind::hold;
   Eigen::Vector3d direction = -Eigen::Vector3d::UnitY();  // unit
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();       // move: relative displacement
   Eigen::Vector3d target = Eigen::Vector3d::Zero();       // move: absolute end point
   bool absolute = false;                                  // move: use target
   double speed_m_per_s = 0.0;
-  double depth_m = 0.0;         // press_depth, tap; press_force: the most it goes
+  double depth_m = 0.0;         // press_depth, tap; press_force, force_cycles: the most it goes
   double duration_s = 0.0;      // hold, cycles, tap
   double amplitude_m = 0.0;     // cycles
   double frequency_Hz = 0.0;    // cycles
-  double force_N = 0.0;         // press_force
+  double force_N = 0.0;         // press_force; force_cycles: the force that turns a press
+  double low_force_N = 0.0;     // force_cycles: the force that turns an ease-off
+  long long count = 0;          // force_cycles: press/ease-off cycles
   std::size_t path_begin = 0, path_end = 0;  // drag: points in HandScript's path list
 };
 
@@ -37,7 +40,8 @@ class HandScript {
   // The reference at t_s (non-decreasing from call to call).
   void evaluate(double t_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) noexcept;
   // The force the hand feels it applies on the handle (N, world): ends a
-  // press-to-force segment once its component along the press reaches the target.
+  // press-to-force segment once its component along the press reaches the
+  // target, and turns the reference of force cycles.
   void sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noexcept;
 
   std::size_t segment() const noexcept { return index_; }
@@ -48,6 +52,7 @@ class HandScript {
   void begin_segment() noexcept;  // prepares segments_[index_] starting at start_, t0_
   void local(double tau_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) const noexcept;
   void advance_to(double t_s) noexcept;
+  void turn_force_cycles(double tau_s, double pressing_N) noexcept;
 
   std::vector<ScriptSegment> segments_;
   std::vector<Eigen::Vector3d> path_;
@@ -57,6 +62,13 @@ class HandScript {
   double duration_ = 0.0;   // of the current segment
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d delta_ = Eigen::Vector3d::Zero();  // move/press: end - start
+  // force_cycles: the reference moves along the press direction at +-speed
+  // and turns where sense() says; travel_ is its distance from start_ (m) at
+  // the last turn, turn_tau_ that turn's time in the segment (s).
+  double travel_ = 0.0;
+  double turn_tau_ = 0.0;
+  int heading_ = 1;  // +1 pressing, -1 easing off
+  long long cycles_done_ = 0;
   mutable std::size_t drag_piece_ = 0;               // cache for monotonic drag lookups
 };
 

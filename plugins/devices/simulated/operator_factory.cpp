@@ -84,6 +84,15 @@ constexpr std::array kCyclesKeys{
     ConfigKey{"count", ConfigType::integer, "", "auto", "number of cycles (default 1)", 0, 1e9},
     ConfigKey{"duration", ConfigType::quantity, "s", "auto", "instead of count", 0.0, 1e6},
 };
+constexpr std::array kForceCyclesKeys{
+    ConfigKey{"direction", ConfigType::vector3, "1", "[0, -1, 0]", "unit press direction"},
+    ConfigKey{"high", ConfigType::quantity, "N", "", "press until the hand feels this force", 0.0, 1000.0},
+    ConfigKey{"low", ConfigType::quantity, "N", "", "then ease off until it feels this one", 0.0, 1000.0},
+    ConfigKey{"speed", ConfigType::quantity, "m/s", "5 mm/s", "reference speed both ways", 1e-6, 100.0},
+    ConfigKey{"count", ConfigType::integer, "", "1", "press/ease-off cycles", 0, 1e9},
+    ConfigKey{"max_depth", ConfigType::quantity, "m", "50 mm",
+              "the reference stays this close to the segment's start", 0.0, 10.0},
+};
 constexpr std::array kTapKeys{
     ConfigKey{"direction", ConfigType::vector3, "1", "[0, -1, 0]", "unit tap direction"},
     ConfigKey{"depth", ConfigType::quantity, "m", "", "how far the reference goes in", 0.0, 10.0},
@@ -134,7 +143,7 @@ Eigen::Vector3d unit(const Config& c, const std::string& key, const std::string&
 
 ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
                             std::vector<Eigen::Vector3d>& path) {
-  constexpr const char* kTypes = "approach, move, press, hold, cycles, tap, release, drag";
+  constexpr const char* kTypes = "approach, move, press, hold, cycles, force_cycles, tap, release, drag";
   const std::string type = type_of(j, where, kTypes);
   ScriptSegment s;
   using K = ScriptSegment::Kind;
@@ -185,6 +194,18 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
     s.duration_s = c.has("duration") ? c.number("duration")
                                      : static_cast<double>(c.has("count") ? c.integer("count") : 1) /
                                            s.frequency_Hz;
+  } else if (type == "force_cycles") {
+    const Config c = check(j, kForceCyclesKeys, where, "a force_cycles segment");
+    s.kind = K::force_cycles;
+    s.direction = unit(c, "direction", where);
+    s.force_N = c.number("high");
+    s.low_force_N = c.number("low");
+    if (!(s.low_force_N < s.force_N))
+      throw SceneError(where + ".low: must be below high (" + std::to_string(s.force_N) + " N), got " +
+                       std::to_string(s.low_force_N) + " N");
+    s.speed_m_per_s = c.number("speed");
+    s.count = c.integer("count");
+    s.depth_m = c.number("max_depth");
   } else if (type == "tap") {
     const Config c = check(j, kTapKeys, where, "a tap segment");
     s.kind = K::tap;

@@ -90,6 +90,54 @@ TEST_CASE("hand: a press to a force stops when the grip feels it, on a wall", "[
   CHECK(-d->operator_force().y() == Approx(1.5).margin(0.1));
 }
 
+TEST_CASE("hand: force cycles press to high, ease off to low, count times, in contact",
+          "[simulated][operator][hand]") {
+  auto section = load_profile("phantom_premium_1_5");
+  section["initial_position"] = {0.0, 0.0, 0.0};
+  section["friction"] = "0 N";
+  const nlohmann::json op = {
+      {"type", "hand"},
+      {"grip_damping", "3 N*s/m"},
+      {"script",
+       {{{"type", "press"}, {"force", "1 N"}, {"speed", "10 mm/s"}},
+        {{"type", "force_cycles"}, {"high", "1 N"}, {"low", "0.6 N"}, {"speed", "2 mm/s"}, {"count", 3}},
+        {{"type", "hold"}, {"duration", "5 s"}}}}};
+  auto d = make_device(section, op);
+  auto& hand = hand_of(*d);
+  // A soft 0.8 N/mm wall at y = 0; the reference turns where the grip feels
+  // high or low, so the wall force there is within the hand's lag of them.
+  const double k = 800.0, T = 1e-3;
+  std::vector<double> turn_forces;
+  double last_ref = 0.0, heading = 0.0;
+  bool left_wall = false;
+  DeviceState s;
+  for (int i = 0; i < 10000; ++i) {
+    d->read(s);
+    const double e = -s.position_m.y();
+    const double f = e > 0.0 ? k * e : 0.0;
+    d->write(Vector3d(0.0, f, 0.0));
+    d->advance(T);
+    if (hand.script().segment() != 1) continue;
+    left_wall = left_wall || e <= 0.0;
+    const double ref = hand.reference().y();
+    const double step = ref - last_ref;
+    if (std::abs(step) > 1e-9) {
+      const double h = step < 0.0 ? 1.0 : -1.0;  // +1 pressing (down)
+      if (heading != 0.0 && h != heading) turn_forces.push_back(f);
+      heading = h;
+    }
+    last_ref = ref;
+  }
+  CHECK(hand.script().segment() == 2);  // three cycles done, holding
+  CHECK_FALSE(left_wall);
+  // press -> ease, ease -> press, ..., the last ease-off ends the segment: 5 turns.
+  REQUIRE(turn_forces.size() == 5);
+  for (std::size_t i = 0; i < turn_forces.size(); ++i) {
+    INFO("turn " << i << ": " << turn_forces[i] << " N");
+    CHECK(turn_forces[i] == Approx(i % 2 == 0 ? 1.0 : 0.6).margin(0.1));
+  }
+}
+
 TEST_CASE("hand: rigid coupling adds the hand's mass and damping", "[simulated][operator][hand]") {
   auto section = free_device();
   section["initial_velocity"] = {0.0, 0.1, 0.0};
@@ -155,6 +203,10 @@ TEST_CASE("operator: the section is validated with paths in messages", "[simulat
              Catch::Contains("operator.script.0.path.0.1"));
   CHECK_THAT(fails({{"type", "hand"}, {"script", {{{"type", "tap"}, {"depth", "1 mm"}, {"direction", {0, 0, 0}}}}}}),
              Catch::Contains("operator.script.0.direction: a direction must not be zero"));
+  CHECK_THAT(fails({{"type", "hand"}, {"script", {{{"type", "force_cycles"}, {"high", "1 N"}, {"low", "1 N"}}}}}),
+             Catch::Contains("operator.script.0.low: must be below high"));
+  CHECK_THAT(fails({{"type", "hand"}, {"script", {{{"type", "force_cycles"}, {"high", "1 N"}}}}}),
+             Catch::Contains("operator.script.0.low: required"));
   CHECK(fails({{"type", "none"}}) == "no error");
   CHECK(fails(nullptr) == "no error");
 }

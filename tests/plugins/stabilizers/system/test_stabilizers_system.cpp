@@ -151,24 +151,99 @@ TEST_CASE("rate-hardness: extended_sfa's is k_de, sfa's is k_v", "[system][stabi
   CHECK(rate_hardness(sfa) == Approx(800.0).epsilon(0.05));  // k_v = 0.8 k_p of the profile
 }
 
-TEST_CASE("sfa at 10 N/mm is stable and its displayed stiffness rises toward k_de over in-contact cycles",
-          "[system][stabilizers]") {
-  // Default (literal) offset rule. Measured: 0.90, 0.98, 1.08, 1.21, 1.39 N/mm
-  // over the five cycles; it does not reach 10 N/mm within a few cycles
-  // (docs/stabilizers.md, "Convergence").
-  const auto tr = run_fixture("hand_cycles.json", {"stabilizer.plugin=sfa"});
-  const auto r = hold_stability(tr);
-  INFO(r.reason);
-  CHECK(r.verdict == StabilityVerdict::stable);
-  const auto cs = cycles(tr, 3, 1.0);
-  REQUIRE(cs.size() == 5);
-  for (std::size_t k = 1; k < cs.size(); ++k) {
-    INFO("cycle " << k + 1 << ": k_d " << cs[k].kd << " N/m, offset " << cs[k].offset << " N");
-    CHECK(cs[k].kd > cs[k - 1].kd);
-    CHECK(cs[k].offset > cs[k - 1].offset);
-    CHECK(cs[k].kd < 10000.0);
+namespace {
+
+// One in-contact force cycle of the hand (a force_cycles segment): from the
+// commanded force rising above `mid` + `band` to its falling below `mid` -
+// `band`, with the penetration and force at the deepest sample of the cycle.
+struct ForceCycle {
+  double e_m, f_N;
+  bool contact_kept;  // the collision reported contact on every sample
+};
+
+std::vector<ForceCycle> force_cycles(const Trace& tr, int segment, double mid_N, double band_N) {
+  std::vector<ForceCycle> out;
+  bool above = false, kept = true;
+  std::size_t deepest = 0;
+  for (std::size_t i = 0; i < tr.t.size(); ++i) {
+    if (tr.segment[i] != segment) continue;
+    kept = kept && tr.contact[i] >= 0.5;
+    if (!above && tr.f[i] > mid_N + band_N) {
+      above = true;
+      deepest = i;
+    }
+    if (above && tr.e[i] > tr.e[deepest]) deepest = i;
+    if (above && tr.f[i] < mid_N - band_N) {
+      above = false;
+      out.push_back({tr.e[deepest], tr.f[deepest], kept});
+      kept = true;
+    }
   }
-  CHECK(cs.back().kd > 1.3 * cs.front().kd);
+  return out;
+}
+
+
+// The displayed stiffness f/e at the deepest point equals k_de to within one
+// encoder count of penetration: e is quantized, so at 10 N/mm and 1.2 N
+// (e = 0.12 mm = 4 counts) k_d itself can only be read to about 25 %.
+bool on_desired_line(const ForceCycle& c, double k_de, double q) {
+  return std::abs(c.e_m - c.f_N / k_de) <= q * (1.0 + 1e-6);
+}
+
+// First cycle (1-based) from which every later cycle is on the k_de line,
+// or 0 if the last one is not.
+std::size_t converged_from(const std::vector<ForceCycle>& cs, double k_de, double q) {
+  std::size_t from = 0;
+  for (std::size_t k = cs.size(); k-- > 0;) {
+    if (!on_desired_line(cs[k], k_de, q)) break;
+    from = k + 1;
+  }
+  return from;
+}
+
+}  // namespace
+
+TEST_CASE("sfa at 10 N/mm is stable and its displayed stiffness converges to 10 N/mm over in-contact cycles",
+          "[system][stabilizers]") {
+  // The hand pushes harder (1.2 N) and relaxes (1.16 N) without leaving the
+  // wall (tests/fixtures/scenes/stabilizers/hand_force_cycles.json). Each
+  // pressing path moves the offset toward k_de: by one sample's alpha (the
+  // literal rule) or over the whole path (every_sample), so every_sample
+  // converges in fewer cycles. Measured: every_sample from cycle 23,
+  // first_sample from cycle 40 (docs/stabilizers.md, "Convergence").
+  const double k_de = 10000.0;
+  std::size_t converged[2] = {0, 0};
+  int index = 0;
+  for (const char* mode : {"every_sample", "first_sample"}) {
+    const auto tr = run_fixture("hand_force_cycles.json",
+                                {"stabilizer.plugin=sfa", std::string("stabilizer.offset_update=") + mode});
+    const auto r = hold_stability(tr);
+    INFO(mode << ": " << r.reason);
+    CHECK(r.verdict == StabilityVerdict::stable);
+    // Half a force count of the k_v line around the middle of 1.16-1.2 N.
+    const auto cs = force_cycles(tr, 3, 1.18, 0.5 * 800.0 * tr.q);
+    REQUIRE(cs.size() >= 60);
+    // It starts on SFA's soft line, far below k_de ...
+    CHECK(cs.front().f_N / cs.front().e_m < 0.2 * k_de);
+    // ... never leaves the wall while the offset grows ...
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      INFO("cycle " << k + 1);
+      CHECK(cs[k].contact_kept);
+    }
+    // ... and ends on the k_de line and stays there.
+    converged[index] = converged_from(cs, k_de, tr.q);
+    if (std::getenv("HAPTIC_TEST_VERBOSE"))
+      for (std::size_t k = 0; k < cs.size(); ++k)
+        std::cout << mode << " cycle " << k + 1 << ": e " << cs[k].e_m * 1e3 << " mm, f " << cs[k].f_N << " N, k_d "
+                  << cs[k].f_N / cs[k].e_m / 1000 << " N/mm" << (on_desired_line(cs[k], k_de, tr.q) ? " *" : "") << "\n";
+    INFO("converged from cycle " << converged[index] << " of " << cs.size() << "; last k_d "
+                                 << cs.back().f_N / cs.back().e_m << " N/m");
+    CHECK(converged[index] >= 2);
+    CHECK(converged[index] <= (index == 0 ? 30u : 60u));
+    CHECK(converged[index] + 10 <= cs.size());  // and stays for 10 cycles or more
+    ++index;
+  }
+  CHECK(converged[0] < converged[1]);  // the whole-path reading converges sooner
 }
 
 TEST_CASE("measure", "[.measure]") {
@@ -236,4 +311,39 @@ TEST_CASE("debug trace", "[.debug]") {
     std::cout << tr.t[i] << " y " << tr.y[i] * 1e3 << " e " << tr.e[i] * 1e3 << " f " << tr.f[i] << " c "
               << tr.contact[i] << " seg " << tr.segment[i] << (tr.offset.empty() ? "" : " off ")
               << (tr.offset.empty() ? 0.0 : tr.offset[i]) << "\n";
+}
+
+TEST_CASE("measure force cycles", "[.measure]") {
+  for (const char* mode : {"every_sample", "first_sample"}) {
+    std::vector<std::string> o = {"stabilizer.plugin=sfa", std::string("stabilizer.offset_update=") + mode};
+    if (const char* extra = std::getenv("SET")) o.push_back(extra);
+    if (const char* extra = std::getenv("SET2")) o.push_back(extra);
+    const auto tr = run_fixture("hand_force_cycles.json", o);
+    std::cout << mode << ": " << to_string(hold_stability(tr).verdict) << " " << hold_stability(tr).reason << "\n";
+    // peaks of e inside segment 3, split where the force falls below mid
+    double mid = 1.17;
+    bool above = false;
+    std::size_t best = 0;
+    int k = 0;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+      if (tr.segment[i] != 3) continue;
+      if (!above && tr.f[i] > mid + 0.012) { above = true; best = i; }
+      if (above && tr.e[i] > tr.e[best]) best = i;
+      if (above && tr.f[i] < mid - 0.012) {
+        above = false;
+        ++k;
+        if (k < 20 || k % 10 == 0)
+          std::cout << "  cycle " << k << " t " << tr.t[best] << " e " << tr.e[best] * 1e3 << " mm f " << tr.f[best]
+                    << " k_d " << tr.f[best] / tr.e[best] / 1000 << " offset " << (tr.offset.empty() ? 0 : tr.offset[best])
+                    << " contact " << tr.contact[best] << "\n";
+      }
+    }
+    std::size_t lost = 0;
+    for (std::size_t i = 1; i < tr.t.size(); ++i) if (tr.segment[i] == 3 && tr.contact[i] < 0.5 && tr.contact[i-1] >= 0.5) ++lost;
+    double e0 = NAN, e1 = NAN;
+    for (std::size_t i = 0; i < tr.t.size(); ++i)
+      if (tr.segment[i] == 3) { if (std::isnan(e0)) e0 = tr.energy[i]; e1 = tr.energy[i]; }
+    std::cout << "  cycles " << k << ", contact lost " << lost << " times, end segment " << tr.segment.back()
+              << ", actuator energy per cycle " << (e1 - e0) / k * 1e3 << " mJ\n";
+  }
 }
