@@ -9,6 +9,7 @@ add_library(haptic_engine SHARED
   src/safety.cpp
   src/recorder.cpp
   src/engine.cpp
+  src/surface_friction.cpp
   src/servo_loop.cpp
   src/servo_channel.cpp
 )
@@ -20,10 +21,14 @@ target_include_directories(haptic_engine PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # JSON_DIAGNOSTICS changes nlohmann-json's ABI: every user must agree.
 target_compile_definitions(haptic_engine PUBLIC JSON_DIAGNOSTICS=1)
+# Installed profiles, relative to the library: "../share/haptic" for lib/,
+# "../../share/haptic" for a Debian multiarch lib/x86_64-linux-gnu.
+file(RELATIVE_PATH HAPTIC_DATA_RELATIVE_TO_LIB "${CMAKE_INSTALL_FULL_LIBDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/haptic")
 target_compile_definitions(haptic_engine PRIVATE
   HAPTIC_SOURCE_DEVICES_DIR="${PROJECT_SOURCE_DIR}/devices"
   HAPTIC_PLUGIN_SUBDIR="haptic/plugins"
-  HAPTIC_DATA_RELATIVE_TO_LIB="../${CMAKE_INSTALL_DATADIR}/haptic")
+  HAPTIC_DATA_RELATIVE_TO_LIB="${HAPTIC_DATA_RELATIVE_TO_LIB}")
 target_link_libraries(haptic_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} pthread)

@@ -26,7 +26,8 @@ Engine::Engine(std::unique_ptr<Device> device, std::unique_ptr<CollisionBackend>
       collision_(std::move(collision)),
       stabilizer_(std::move(stabilizer)),
       options_(options),
-      safety_(device_ ? device_->info() : DeviceInfo{}, options.safety) {
+      safety_(device_ ? device_->info() : DeviceInfo{}, options.safety),
+      friction_(device_ ? device_->info() : DeviceInfo{}, options.max_contacts) {
   if (!device_ || !collision_ || !stabilizer_)
     throw Error("engine: a device, a collision backend and a stabilizer are all required");
   contacts_.resize(std::max<std::size_t>(1, std::min(options_.max_contacts, collision_->capacity())));
@@ -166,6 +167,7 @@ bool Engine::tick(double period_s) noexcept {
       force = (1.0 - w) * old_force + w * force;
       if (w >= 1.0) retired_ = std::move(blending_from_);
     }
+    force += friction_.update(state.position_m, in.contacts, force);
     const Eigen::Vector3d applied = safety_.filter(force, period_s);
     if (safety_.faulted()) {
       fail("safety", safety_.fault_reason());
@@ -211,6 +213,7 @@ std::unique_ptr<Stabilizer> Engine::take_retired() noexcept { return std::move(r
 void Engine::reset(std::uint64_t seed) {
   device_->reset(seed);
   collision_->reset();
+  friction_.reset();
   stabilizer_->reset();
   if (blending_from_) retired_ = std::move(blending_from_);
   safety_.reset();

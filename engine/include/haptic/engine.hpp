@@ -19,6 +19,7 @@
 #include "haptic/safety.hpp"
 #include "haptic/scene.hpp"
 #include "haptic/stabilizer.hpp"
+#include "haptic/surface_friction.hpp"
 
 namespace haptic {
 
@@ -34,7 +35,7 @@ struct TickRecord {
   double time_s = 0.0;
   DeviceState device;
   Eigen::Vector3d proxy_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d commanded_force_N = Eigen::Vector3d::Zero();  // stabilizer output
+  Eigen::Vector3d commanded_force_N = Eigen::Vector3d::Zero();  // stabilizer output + surface friction
   Eigen::Vector3d applied_force_N = Eigen::Vector3d::Zero();    // after the safety layer
   std::size_t contact_count = 0;
   double penetration_m = 0.0;  // deepest contact, 0 in free space
@@ -110,6 +111,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
   double blend_elapsed_s_ = 0.0;
   EngineOptions options_;
   SafetyFilter safety_;
+  SurfaceFriction friction_;
   std::vector<Contact> contacts_;
   TickRecord last_;
   std::string fault_;
