@@ -155,16 +155,17 @@ namespace {
 
 // One in-contact force cycle of the hand (a force_cycles segment): from the
 // commanded force rising above `mid` + `band` to its falling below `mid` -
-// `band`, with the penetration and force at the deepest sample of the cycle.
+// `band`, with the penetration, force and offset at the deepest sample.
 struct ForceCycle {
-  double e_m, f_N;
+  double e_m, f_N, offset_N;
+  double energy_J;    // actuator work over the cycle (> 0: the VE gave energy)
   bool contact_kept;  // the collision reported contact on every sample
 };
 
 std::vector<ForceCycle> force_cycles(const Trace& tr, int segment, double mid_N, double band_N) {
   std::vector<ForceCycle> out;
   bool above = false, kept = true;
-  std::size_t deepest = 0;
+  std::size_t deepest = 0, begin = 0;
   for (std::size_t i = 0; i < tr.t.size(); ++i) {
     if (tr.segment[i] != segment) continue;
     kept = kept && tr.contact[i] >= 0.5;
@@ -175,13 +176,15 @@ std::vector<ForceCycle> force_cycles(const Trace& tr, int segment, double mid_N,
     if (above && tr.e[i] > tr.e[deepest]) deepest = i;
     if (above && tr.f[i] < mid_N - band_N) {
       above = false;
-      out.push_back({tr.e[deepest], tr.f[deepest], kept});
+      out.push_back({tr.e[deepest], tr.f[deepest], tr.offset.empty() ? 0.0 : tr.offset[deepest],
+                     tr.energy[i] - tr.energy[begin], kept});
       kept = true;
+      begin = i;
     }
+    if (begin == 0) begin = i;
   }
   return out;
 }
-
 
 // The displayed stiffness f/e at the deepest point equals k_de to within one
 // encoder count of penetration: e is quantized, so at 10 N/mm and 1.2 N
@@ -232,10 +235,6 @@ TEST_CASE("sfa at 10 N/mm is stable and its displayed stiffness converges to 10 
     }
     // ... and ends on the k_de line and stays there.
     converged[index] = converged_from(cs, k_de, tr.q);
-    if (std::getenv("HAPTIC_TEST_VERBOSE"))
-      for (std::size_t k = 0; k < cs.size(); ++k)
-        std::cout << mode << " cycle " << k + 1 << ": e " << cs[k].e_m * 1e3 << " mm, f " << cs[k].f_N << " N, k_d "
-                  << cs[k].f_N / cs[k].e_m / 1000 << " N/mm" << (on_desired_line(cs[k], k_de, tr.q) ? " *" : "") << "\n";
     INFO("converged from cycle " << converged[index] << " of " << cs.size() << "; last k_d "
                                  << cs.back().f_N / cs.back().e_m << " N/m");
     CHECK(converged[index] >= 2);
@@ -313,37 +312,26 @@ TEST_CASE("debug trace", "[.debug]") {
               << (tr.offset.empty() ? 0.0 : tr.offset[i]) << "\n";
 }
 
+// The figures of docs/stabilizers.md, "Convergence": k_d, offset and
+// actuator energy per in-contact force cycle. SET / SET2 add overrides
+// (e.g. SET="device.friction=0.04 N").
 TEST_CASE("measure force cycles", "[.measure]") {
   for (const char* mode : {"every_sample", "first_sample"}) {
     std::vector<std::string> o = {"stabilizer.plugin=sfa", std::string("stabilizer.offset_update=") + mode};
-    if (const char* extra = std::getenv("SET")) o.push_back(extra);
-    if (const char* extra = std::getenv("SET2")) o.push_back(extra);
+    for (const char* name : {"SET", "SET2"})
+      if (const char* extra = std::getenv(name)) o.push_back(extra);
     const auto tr = run_fixture("hand_force_cycles.json", o);
-    std::cout << mode << ": " << to_string(hold_stability(tr).verdict) << " " << hold_stability(tr).reason << "\n";
-    // peaks of e inside segment 3, split where the force falls below mid
-    double mid = 1.17;
-    bool above = false;
-    std::size_t best = 0;
-    int k = 0;
-    for (std::size_t i = 0; i < tr.t.size(); ++i) {
-      if (tr.segment[i] != 3) continue;
-      if (!above && tr.f[i] > mid + 0.012) { above = true; best = i; }
-      if (above && tr.e[i] > tr.e[best]) best = i;
-      if (above && tr.f[i] < mid - 0.012) {
-        above = false;
-        ++k;
-        if (k < 20 || k % 10 == 0)
-          std::cout << "  cycle " << k << " t " << tr.t[best] << " e " << tr.e[best] * 1e3 << " mm f " << tr.f[best]
-                    << " k_d " << tr.f[best] / tr.e[best] / 1000 << " offset " << (tr.offset.empty() ? 0 : tr.offset[best])
-                    << " contact " << tr.contact[best] << "\n";
-      }
+    const auto r = hold_stability(tr);
+    const auto cs = force_cycles(tr, 3, 1.18, 0.5 * 800.0 * tr.q);
+    std::cout << mode << ": " << to_string(r.verdict) << " (" << r.reason << "), " << cs.size() << " cycles, from "
+              << converged_from(cs, 10000.0, tr.q) << " on the k_de line\n";
+    double energy = 0.0;
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      energy += cs[k].energy_J;
+      std::cout << "  cycle " << k + 1 << ": k_d " << cs[k].f_N / cs[k].e_m / 1000 << " N/mm, offset "
+                << cs[k].offset_N << " N, energy " << cs[k].energy_J * 1e3 << " mJ"
+                << (cs[k].contact_kept ? "" : ", contact lost") << "\n";
     }
-    std::size_t lost = 0;
-    for (std::size_t i = 1; i < tr.t.size(); ++i) if (tr.segment[i] == 3 && tr.contact[i] < 0.5 && tr.contact[i-1] >= 0.5) ++lost;
-    double e0 = NAN, e1 = NAN;
-    for (std::size_t i = 0; i < tr.t.size(); ++i)
-      if (tr.segment[i] == 3) { if (std::isnan(e0)) e0 = tr.energy[i]; e1 = tr.energy[i]; }
-    std::cout << "  cycles " << k << ", contact lost " << lost << " times, end segment " << tr.segment.back()
-              << ", actuator energy per cycle " << (e1 - e0) / k * 1e3 << " mJ\n";
+    if (!cs.empty()) std::cout << "  mean actuator energy per cycle " << energy / cs.size() * 1e3 << " mJ\n";
   }
 }
