@@ -24,6 +24,7 @@ haptic_add_plugin(NAME bullet KIND collision
     convex_hull_shape.cpp
     aabb_tree.cpp
     mesh_shape.cpp
+    mesh_topology.cpp
     mesh_loader.cpp
   LIBRARIES haptic_bullet_collision_libs tinyobjloader::tinyobjloader_double)
 

@@ -37,6 +37,12 @@ class AabbTree {
   template <class Visit>
   void box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const;
 
+  // Visits every leaf whose box is nearer to x than sqrt(best_d2), nearest
+  // box first. visit(first, count, best_d2) tests the items and lowers
+  // best_d2 (squared distance, m^2) to the nearest one so far.
+  template <class Visit>
+  void nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& visit) const noexcept;
+
   std::size_t node_count() const noexcept { return nodes_.size(); }
   int depth() const noexcept { return depth_; }
 
@@ -53,6 +59,15 @@ class AabbTree {
     }
     t = t0;
     return t0 <= t1;
+  }
+  static double box_d2(const Node& n, const Eigen::Vector3d& x) noexcept {
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double lo = double(n.lo[i]) - x[i], hi = x[i] - double(n.hi[i]);
+      const double g = lo > 0.0 ? lo : (hi > 0.0 ? hi : 0.0);
+      d2 += g * g;
+    }
+    return d2;
   }
   std::uint32_t build_range(const std::vector<Eigen::AlignedBox3d>& boxes,
                             const std::vector<Eigen::Vector3d>& centroids, std::vector<int>& order,
@@ -105,6 +120,52 @@ void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& in
       if (sp == 0) return;
       const Entry e = stack[--sp];
       if (e.t < t_max) {
+        i = e.node;
+        break;
+      }
+    }
+  }
+}
+
+template <class Visit>
+void AabbTree::nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& visit) const noexcept {
+  if (nodes_.empty()) return;
+  struct Entry {
+    std::uint32_t node;
+    double d2;
+  };
+  Entry stack[96];
+  int sp = 0;
+  std::uint32_t i = 0;
+  if (box_d2(nodes_[0], x) >= best_d2) return;
+  for (;;) {
+    const Node& n = nodes_[i];
+    bool next = false;
+    if (n.count > 0) {
+      visit(n.index, n.count, best_d2);
+    } else {
+      const std::uint32_t l = i + 1, r = n.index;
+      const double dl = box_d2(nodes_[l], x), dr = box_d2(nodes_[r], x);
+      const bool hl = dl < best_d2, hr = dr < best_d2;
+      if (hl && hr) {
+        if (dl <= dr) {
+          stack[sp++] = {r, dr};
+          i = l;
+        } else {
+          stack[sp++] = {l, dl};
+          i = r;
+        }
+        next = true;
+      } else if (hl || hr) {
+        i = hl ? l : r;
+        next = true;
+      }
+    }
+    if (next) continue;
+    for (;;) {
+      if (sp == 0) return;
+      const Entry e = stack[--sp];
+      if (e.d2 < best_d2) {
         i = e.node;
         break;
       }

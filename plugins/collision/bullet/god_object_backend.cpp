@@ -198,7 +198,7 @@ void GodObjectBackend::refine_round(const Eigen::Vector3d& hip, Eigen::Vector3d&
 void GodObjectBackend::push_out(Eigen::Vector3d& p) noexcept {
   for (std::size_t i = 0; i < shapes_.size(); ++i) {
     SegmentHit hit;
-    if (shapes_[i]->intersect(p, p, 1.0, hit) && hit.t == 0.0) {
+    if (shapes_[i]->start_inside(p, hit)) {
       p = hit.point + kSkin * hit.normal;
       add_constraint(hit, int(i));
     }

@@ -1,8 +1,22 @@
 #pragma once
 // A triangle mesh (world frame after pose and scale), two-sided so that open
-// sheets hold the proxy from either side. Feature = triangle index. First-hit
-// segment queries run down an AABB tree: the plugin's own (default) or
-// Bullet's quantized BVH (btBvhTriangleMeshShape::performRaycast).
+// sheets hold the proxy from either side. First-hit segment queries run down
+// an AABB tree: the plugin's own (default) or Bullet's quantized BVH
+// (btBvhTriangleMeshShape::performRaycast / performConvexcast).
+//
+// With a probe radius r > 0 every triangle is grown into the set of points
+// within r of it (two offset faces, three edge cylinders, three vertex
+// spheres); a segment enters it where its exact distance to the triangle
+// reaches r (grown_entry.hpp). Features: r = 0, the triangle index; r > 0,
+// 2 * triangle + 0 for its offset faces (flat) or + 1 for its rounded edges
+// and corners.
+//
+// A closed mesh (every edge shared by two triangles, consistently wound,
+// vertices welded by position) also knows its inside, from the nearest
+// triangle's angle-weighted pseudo-normal: a proxy that starts inside (after
+// a reset) is pushed out through the nearest surface point. Open meshes have
+// no inside.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -18,7 +32,7 @@ namespace haptic::plugins::bullet {
 
 class MeshShape final : public Shape {
  public:
-  MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool bullet_tree);
+  MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool bullet_tree, double probe_radius_m = 0.0);
   ~MeshShape() override;
 
   bool intersect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
@@ -26,8 +40,16 @@ class MeshShape final : public Shape {
   bool intersect_near(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
                       SegmentHit& hit) const noexcept override;
   bool supports(int feature, const Eigen::Vector3d& p) const noexcept override;
+  bool nearest_on_round(int feature, const Eigen::Vector3d& x, Eigen::Vector3d& point, Eigen::Vector3d& normal,
+                        int& new_feature) const noexcept override;
+  bool start_inside(const Eigen::Vector3d& p, SegmentHit& hit) const noexcept override;
   bool convex() const noexcept override { return false; }
   long long triangle_count() const noexcept override { return (long long)(triangles_.size()); }
+
+  // Whether the mesh is closed (watertight and consistently wound).
+  bool closed() const noexcept { return closed_; }
+  // For a closed mesh: whether x is inside (false for open meshes).
+  bool contains(const Eigen::Vector3d& x) const noexcept;
 
   // Precomputed triangle: plane n . x = d and the dual edge vectors that give
   // barycentric coordinates u = (x - v0) . du, v = (x - v0) . dv.
@@ -40,19 +62,73 @@ class MeshShape final : public Shape {
   static bool crosses(const Triangle& tri, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                       double& best, double& side) noexcept;
 
+  // Best entry into the grown triangles so far (r > 0).
+  struct GrownHit {
+    int k = -1;                                   // triangle
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();  // nearest point of the triangle at the entry
+  };
+  // The segment a + t u (len = |u|) against triangle k grown by r: entry t < best.
+  bool grown_crosses(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len, double& best,
+                     GrownHit& h) const noexcept;
+
  private:
+  // Nearest point c of triangle k to x and its distance; region 0 = inside
+  // the face, 1..3 = on edge region - 1 (edge j joins corners j, j + 1),
+  // 4..6 = at corner region - 4.
+  double distance(std::size_t k, const Eigen::Vector3d& x, Eigen::Vector3d& c, int& region) const noexcept;
+  // Nearest triangle to x closer than max_d (m): false if none. `hint` = a
+  // feature near x (its neighbourhood list is used when it covers the ball).
+  // With `any`, stops at the first triangle closer than max_d.
+  bool nearest(const Eigen::Vector3d& x, double max_d, int hint, int& k, Eigen::Vector3d& c, int& region,
+               double& d, bool any = false) const noexcept;
+  // Kept out of line so the point-probe paths stay as small as before.
+  [[gnu::noinline]] bool intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
+                                         SegmentHit& hit) const noexcept;
+  [[gnu::noinline]] bool intersect_near_grown(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                              double t_max, SegmentHit& hit) const noexcept;
   bool finish(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double best, double side, int found,
               SegmentHit& hit) const noexcept;
+  void finish_grown(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t, const GrownHit& g,
+                    SegmentHit& hit) const noexcept;
+  // Surface point and normal of the grown mesh for the nearest point c of
+  // triangle k to x, seen from x (outside the core).
+  void grown_surface(std::size_t k, const Eigen::Vector3d& x, const Eigen::Vector3d& c, int region, double d,
+                     SegmentHit& hit) const noexcept;
+  int feature_of(std::size_t k, int region) const noexcept {
+    return r_ > 0.0 ? int(2 * k) + (region == 0 ? 0 : 1) : int(k);
+  }
+  std::size_t triangle_of(int feature) const noexcept {
+    return r_ > 0.0 ? std::size_t(feature) / 2 : std::size_t(feature);
+  }
 
+  double r_ = 0.0;                   // probe radius, m
   std::vector<Triangle> triangles_;  // in tree order for the own tree
-  // Neighbourhood of each triangle (own tree only): its box grown by kNear,
-  // and every triangle whose box meets that region (CSR lists; an empty
-  // list = too many, use the tree). A segment inside the region can only
-  // cross triangles of the list.
+  // Edge vectors e1 = v1 - v0, e2 = v2 - v0 (same order as triangles_).
+  std::vector<std::array<Eigen::Vector3d, 2>> edges_;
+  // Bounding sphere of each triangle (centre, radius; same order): cheap
+  // rejection before the exact distance in nearest-point queries. Empty for
+  // r = 0 with the own tree (then nearest points are only for a reset).
+  std::vector<Eigen::Vector4d> spheres_;
+  // Heights of each triangle over its edges 0 (v0 v1), 1 (v1 v2), 2 (v2 v0):
+  // the in-plane distance beyond an edge line is -barycentric * height
+  // (r > 0 only).
+  std::vector<std::array<double, 3>> heights_;
+  // Neighbourhood of each triangle (own tree only): its box grown by r and a
+  // margin, and every triangle whose (grown) box meets that region (CSR
+  // lists; an empty list = too many, use the tree). A segment inside the
+  // region can only enter triangles of the list.
   std::vector<Eigen::AlignedBox3d> near_box_;
   std::vector<std::uint32_t> near_begin_;
   std::vector<std::uint32_t> near_;
+  // Own tree over the (grown) triangle boxes; with Bullet's tree it is kept
+  // for nearest-point queries only, leaf item i being triangle tree_order_[i].
   AabbTree tree_;
+  std::vector<int> tree_order_;
+  // Closed meshes: pseudo-normals (outward = orientation_ * winding normal).
+  bool closed_ = false;
+  double orientation_ = 1.0;
+  std::vector<std::array<int, 3>> tri_vertices_, tri_edges_;  // same order as triangles_
+  std::vector<Eigen::Vector3d> vertex_normals_, edge_normals_;
   // Bullet's tree: triangles_ stay in file order, indexed by Bullet.
   std::vector<double> bt_vertices_;
   std::vector<int> bt_indices_;

@@ -61,6 +61,14 @@ class Shape {
     return false;
   }
 
+  // Whether a proxy starting at p (after a reset) is inside the grown shape;
+  // then `hit` (t = 0) is the surface point it leaves through. Solids: the
+  // start-inside answer of intersect(); meshes: only closed ones (or within
+  // the probe radius of a sheet).
+  virtual bool start_inside(const Eigen::Vector3d& p, SegmentHit& hit) const noexcept {
+    return intersect(p, p, 1.0, hit) && hit.t == 0.0;
+  }
+
   // True for solids whose constraint on a point is a single surface patch at a
   // time (every primitive and hull); false for triangle meshes.
   virtual bool convex() const noexcept { return true; }

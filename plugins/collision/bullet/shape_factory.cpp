@@ -44,26 +44,18 @@ std::unique_ptr<Shape> make_shape(const SceneObject& o, const ShapeOptions& opti
     case ShapeType::cylinder:
       require_positive(o.radius_m, where, "radius");
       if (!(o.length_m > 0.0)) throw SceneError(where + ".length: must be > 0 or \"inf\"");
-      if (std::isfinite(o.length_m) && r > 0.0)
-        throw SceneError(where + ": a finite cylinder with probe_radius > 0 is not supported (its rim "
-                         "would be a torus); use an infinite cylinder, a capsule or probe_radius 0");
       return std::make_unique<CylinderShape>(pose, o.radius_m, 0.5 * o.length_m, r);
     case ShapeType::box:
       for (int i = 0; i < 3; ++i) require_positive(o.half_extents_m[i], where, "size");
       return std::make_unique<BoxShape>(pose, o.half_extents_m, r);
     case ShapeType::convex_hull:
-      if (r > 0.0)
-        throw SceneError(where + ": convex_hull with probe_radius > 0 is not supported; use probe_radius 0");
       if (o.points_m.size() < 4) throw SceneError(where + ".points: a convex hull needs at least 4 points");
       try {
-        return std::make_unique<ConvexHullShape>(pose, o.points_m);
+        return std::make_unique<ConvexHullShape>(pose, o.points_m, r);
       } catch (const std::invalid_argument& e) {
         throw SceneError(where + ".points: " + e.what());
       }
     case ShapeType::mesh: {
-      if (r > 0.0)
-        throw SceneError(where + ": triangle meshes with probe_radius > 0 are not supported yet; use "
-                         "probe_radius 0");
       require_positive(o.mesh_scale, where, "scale");
       MeshData data;
       try {
@@ -72,7 +64,7 @@ std::unique_ptr<Shape> make_shape(const SceneObject& o, const ShapeOptions& opti
         throw SceneError(where + ".file: " + e.what());
       }
       try {
-        return std::make_unique<MeshShape>(pose, data, o.mesh_scale, options.bullet_mesh_tree);
+        return std::make_unique<MeshShape>(pose, data, o.mesh_scale, options.bullet_mesh_tree, r);
       } catch (const std::invalid_argument& e) {
         throw SceneError(where + ".file: " + o.mesh_file.string() + ": " + e.what());
       }

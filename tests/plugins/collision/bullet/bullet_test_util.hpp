@@ -72,11 +72,22 @@ inline plugins::bullet::MeshData grid(double size, int n) {
   return m;
 }
 
+// The box |x_i| <= half_i as 12 triangles, wound outward (a closed mesh).
+inline plugins::bullet::MeshData box_mesh(const Eigen::Vector3d& half) {
+  plugins::bullet::MeshData m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(), i & 4 ? half.z() : -half.z());
+  m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return m;
+}
+
 // A backend over meshes built in memory (file loading is tested apart).
 inline std::unique_ptr<plugins::bullet::GodObjectBackend> make_mesh_backend(
-    const plugins::bullet::MeshData& mesh, double stiffness, bool bullet_tree = false) {
+    const plugins::bullet::MeshData& mesh, double stiffness, bool bullet_tree = false, double probe_radius = 0.0,
+    const plugins::bullet::Pose& pose = plugins::bullet::Pose{}) {
   std::vector<std::unique_ptr<plugins::bullet::Shape>> shapes;
-  shapes.push_back(std::make_unique<plugins::bullet::MeshShape>(plugins::bullet::Pose{}, mesh, 1.0, bullet_tree));
+  shapes.push_back(std::make_unique<plugins::bullet::MeshShape>(pose, mesh, 1.0, bullet_tree, probe_radius));
   return std::make_unique<plugins::bullet::GodObjectBackend>(std::move(shapes),
                                                              std::vector<Material>{Material{stiffness, 0.0, 0.0}});
 }

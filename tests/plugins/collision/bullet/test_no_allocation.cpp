@@ -11,8 +11,8 @@
 using namespace haptic;
 using namespace haptic::test::bullet;
 
-TEST_CASE("query allocates nothing after warm-up (all shapes, both mesh trees)", "[bullet]") {
-  std::vector<SceneObject> objects(7);
+TEST_CASE("query allocates nothing after warm-up (all shapes, both mesh trees, point and sphere probe)", "[bullet]") {
+  std::vector<SceneObject> objects(8);
   objects[0].shape = ShapeType::plane;
   objects[0].position_m = {0, -0.1, 0};
   objects[1].shape = ShapeType::box;
@@ -35,8 +35,15 @@ TEST_CASE("query allocates nothing after warm-up (all shapes, both mesh trees)",
   objects[6].shape = ShapeType::mesh;
   objects[6].mesh_file = haptic::test::source_dir() / "scenes" / "meshes" / "torus.obj";
   objects[6].position_m = {0, 0, 0.08};
-  for (const char* tree : {"aabb", "bullet"}) {
-    auto b = make(objects, {{"mesh_tree", tree}});
+  objects[7].shape = ShapeType::cylinder;  // finite: with a probe radius, the rim torus
+  objects[7].position_m = {0.0, 0.0, -0.08};
+  objects[7].orientation = Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitX()));
+  objects[7].radius_m = 0.015;
+  objects[7].length_m = 0.03;
+  for (const auto& [tree, probe] : {std::pair{"aabb", 0.0}, std::pair{"bullet", 0.0}, std::pair{"aabb", 0.002},
+                                    std::pair{"bullet", 0.002}}) {
+    INFO("mesh_tree " << tree << ", probe_radius " << probe);
+    auto b = make(objects, {{"mesh_tree", tree}, {"probe_radius", probe}});
     // A path through and around every object.
     std::vector<Eigen::Vector3d> path;
     for (int i = 0; i < 4000; ++i) {
