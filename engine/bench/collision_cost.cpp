@@ -18,6 +18,7 @@ namespace {
 constexpr double kRateHz = 1000.0;
 constexpr double kSpeed = 0.08;   // m/s, slide speed of the CHAI3D comparison
 constexpr double kInside = 0.001; // m, HIP depth below the surface
+constexpr double kProbeRadius = 0.001;  // m, the sphere-probe cases
 
 inline double now_us() noexcept {
   timespec ts{};
@@ -140,6 +141,19 @@ std::vector<CollisionCase> standard_collision_cases(const std::filesystem::path&
       circle_path(c, Eigen::Vector3d::Zero(), 0.05 - kInside, ticks);
       cases.push_back(std::move(c));
     }
+    // The same with a 1 mm sphere probe: the HIP (its centre) 1 mm under the
+    // grown surface. The cost grows with (r / triangle size)^2.
+    CollisionCase c;
+    c.triangles = 2LL * n * n;
+    c.name = "sphere_mesh_" + std::to_string(n) + "x" + std::to_string(n) + "_aabb_r1mm";
+    SceneObject o;
+    o.shape = ShapeType::mesh;
+    o.mesh_file = file;
+    o.material = material;
+    c.objects.push_back(o);
+    c.collision = {{"plugin", "bullet"}, {"probe_radius", kProbeRadius}};
+    circle_path(c, Eigen::Vector3d::Zero(), 0.05 + kProbeRadius - kInside, ticks);
+    cases.push_back(std::move(c));
   }
   return cases;
 }

@@ -19,7 +19,6 @@ GodObjectBackend::GodObjectBackend(std::vector<std::unique_ptr<Shape>> shapes,
 
 void GodObjectBackend::reset() {
   has_proxy_ = false;
-  sticky_ = false;
   count_ = 0;
   last_contacts_ = 0;
 }
@@ -121,21 +120,7 @@ Eigen::Vector3d GodObjectBackend::solve_goal(const Eigen::Vector3d& hip,
   return best_x;
 }
 
-Eigen::Vector3d GodObjectBackend::apply_friction(const Eigen::Vector3d& hip, const Eigen::Vector3d& p,
-                                                 const Eigen::Vector3d& goal) const noexcept {
-  if (!sticky_ || count_ != 1) return goal;
-  const Constraint& c = constraints_[0];
-  const double mu = materials_[std::size_t(c.object)].friction;
-  const double depth = c.d - c.n.dot(hip);
-  if (!(mu > 0.0) || depth <= 0.0) return goal;
-  const Eigen::Vector3d slip = goal - p;
-  const double len = slip.norm(), rim = mu * depth;
-  if (len <= rim) return p;  // inside the cone: stick
-  return p + slip * (1.0 - rim / len);
-}
-
 void GodObjectBackend::add_constraint(const SegmentHit& hit, int object) noexcept {
-  sticky_ = false;
   Constraint c;
   c.n = hit.normal;
   c.d = hit.normal.dot(hit.point);
@@ -166,26 +151,7 @@ void GodObjectBackend::refine_round(const Eigen::Vector3d& hip, Eigen::Vector3d&
   int feature = c.feature;
   if (!shapes_[c.object]->nearest_on_round(c.feature, hip, point, normal, feature)) return;
   if (normal.dot(c.n) <= 0.0) return;
-  Eigen::Vector3d target = point + kSkin * normal;
-  const double mu = materials_[std::size_t(c.object)].friction;
-  if (sticky_ && mu > 0.0) {
-    // Friction on a round surface: stick while the frictionless point is
-    // within the cone, else slide toward it to the rim.
-    const double depth = (point - hip).norm();
-    const Eigen::Vector3d slip = target - p;
-    const double len = slip.norm(), rim = mu * depth;
-    if (len <= rim) return;
-    Eigen::Vector3d partial_point, partial_normal;
-    int partial_feature = feature;
-    const Eigen::Vector3d partial = p + slip * (1.0 - rim / len);
-    if (!shapes_[c.object]->nearest_on_round(c.feature, partial - 2.0 * kSkin * normal, partial_point,
-                                             partial_normal, partial_feature))
-      return;
-    point = partial_point;
-    normal = partial_normal;
-    feature = partial_feature;
-    target = point + kSkin * normal;
-  }
+  const Eigen::Vector3d target = point + kSkin * normal;
   SegmentHit hit;
   int object;
   if (sweep(p, target, c.object, hit, object)) return;
@@ -214,13 +180,12 @@ std::size_t GodObjectBackend::query(const Eigen::Vector3d& hip, std::span<Contac
     has_proxy_ = true;
     push_out(p);
   }
-  sticky_ = count_ == 1;
   int iter = 0;
   SegmentHit hit;
   int object = -1;
   for (; iter < kMaxIterations; ++iter) {
     refine_round(hip, p);
-    const Eigen::Vector3d goal = apply_friction(hip, p, solve_goal(hip, p));
+    const Eigen::Vector3d goal = solve_goal(hip, p);
     const int hint_object = count_ == 1 ? constraints_[0].object : -1;
     const int hint_feature = count_ == 1 ? constraints_[0].feature : -1;
     if (sweep(p, goal, -1, hit, object, hint_object, hint_feature)) {
@@ -235,7 +200,6 @@ std::size_t GodObjectBackend::query(const Eigen::Vector3d& hip, std::span<Contac
       const Constraint& c = constraints_[i];
       if (c.n.dot(p) <= c.d + kSkin + 1e-12) constraints_[kept++] = c;
     }
-    if (kept != count_) sticky_ = false;
     count_ = kept;
     if (count_ == 0) break;
     bool supported = true;
@@ -246,7 +210,6 @@ std::size_t GodObjectBackend::query(const Eigen::Vector3d& hip, std::span<Contac
     // face it left, most likely onto its neighbour).
     const int left_object = constraints_[0].object, left_feature = constraints_[0].feature;
     count_ = 0;
-    sticky_ = false;
     if (!sweep(p, hip, -1, hit, object, left_object, left_feature)) {
       p = hip;
       break;

@@ -60,11 +60,6 @@ class GodObjectBackend final : public CollisionBackend {
   void add_constraint(const SegmentHit& hit, int object) noexcept;
   void refine_round(const Eigen::Vector3d& hip, Eigen::Vector3d& p) noexcept;
   void push_out(Eigen::Vector3d& p) noexcept;
-  // Coulomb friction on a constraint held since the last tick: the proxy
-  // moves toward the frictionless goal only as far as keeps it on the rim of
-  // the friction cone, |proxy - goal| <= friction * depth.
-  Eigen::Vector3d apply_friction(const Eigen::Vector3d& hip, const Eigen::Vector3d& p,
-                                 const Eigen::Vector3d& goal) const noexcept;
 
   std::vector<std::unique_ptr<Shape>> shapes_;
   std::vector<Material> materials_;
@@ -73,7 +68,6 @@ class GodObjectBackend final : public CollisionBackend {
   Eigen::Vector3d proxy_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d hip_ = Eigen::Vector3d::Zero();
   bool has_proxy_ = false;
-  bool sticky_ = false;  // constraints_[0] was held at the end of the last tick
   int iterations_ = 0;
   std::size_t last_contacts_ = 0;
 };

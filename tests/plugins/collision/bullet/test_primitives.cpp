@@ -232,32 +232,31 @@ TEST_CASE("corner: three planes give three simultaneous contacts", "[bullet]") {
   CHECK(backend->proxy_position().norm() < 1e-8);
 }
 
-TEST_CASE("friction: the proxy sticks inside the cone and trails on its rim", "[bullet]") {
+TEST_CASE("friction leaves the proxy frictionless: the core renders it", "[bullet]") {
+  // The engine's SurfaceFriction renders mu (tests/engine/surface_friction);
+  // the proxy stays at the point nearest the HIP, so depth and normal are
+  // those of a frictionless contact even with mu = 0.5.
   SceneObject floor;
   floor.shape = ShapeType::plane;
   floor.material = Material{1000.0, 0.0, 0.5};
   auto b = make({floor});
   Contact c[3];
   REQUIRE(approach(*b, {0.0, 0.01, 0.0}, {0.0, -0.002, 0.0}, 40, c) == 1);
-  // mu * depth = 1 mm: a 0.5 mm slide keeps the proxy where it is.
   REQUIRE(b->query({0.0005, -0.002, 0.0}, c) == 1);
-  CHECK(std::abs(b->proxy_position().x()) < 1e-9);
+  CHECK(std::abs(b->proxy_position().x() - 0.0005) < 1e-9);
+  CHECK(std::abs(c[0].point_world_m.x() - 0.0005) < 1e-9);
   CHECK(std::abs(c[0].depth_m - 0.002) < 1e-9);
-  // 3 mm: it slides and trails by exactly mu * depth.
-  for (int i = 1; i <= 30; ++i) b->query({0.0005 + 0.0001 * i, -0.002, 0.0}, c);
-  CHECK(std::abs(b->proxy_position().x() - (0.0035 - 0.001)) < 1e-9);
-  CHECK(std::abs(c[0].point_world_m.x() - 0.0025) < 1e-9);
-  // On a sphere the same: the proxy lags along the surface.
+  CHECK(c[0].material.friction == 0.5);  // handed on with the contact
+  // On a sphere the contact follows the HIP's radial direction.
   SceneObject ball;
   ball.shape = ShapeType::sphere;
   ball.radius_m = 0.05;
   ball.material = Material{1000.0, 0.0, 0.5};
   auto s = make({ball});
   REQUIRE(approach(*s, {0.0, 0.07, 0.0}, {0.0, 0.048, 0.0}, 40, c) == 1);
-  const double a = 0.0005 / 0.048;  // 0.5 mm at the HIP radius: inside the cone
+  const double a = 0.0005 / 0.048;
   const Eigen::Vector3d h = 0.048 * Eigen::Vector3d(std::sin(a), std::cos(a), 0.0);
   REQUIRE(s->query(h, c) == 1);
-  CHECK(std::abs(s->proxy_position().x()) < 1e-9);
-  CHECK(std::abs(c[0].depth_m - (0.05 - h.y())) < 1e-9);  // along the normal where it sticks
-  CHECK((c[0].normal_world - Eigen::Vector3d::UnitY()).norm() < 1e-9);
+  CHECK((c[0].normal_world - h.normalized()).norm() < 1e-9);
+  CHECK(std::abs(c[0].depth_m - 0.002) < 1e-9);
 }
