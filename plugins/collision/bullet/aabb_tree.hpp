@@ -69,6 +69,8 @@ class AabbTree {
     }
     return d2;
   }
+  template <class Key, class Visit>
+  void best_first(double& bound, Key&& key, Visit&& visit) const noexcept;
   std::uint32_t build_range(const std::vector<Eigen::AlignedBox3d>& boxes,
                             const std::vector<Eigen::Vector3d>& centroids, std::vector<int>& order,
                             int begin, int end, int leaf_size, int level);
@@ -77,35 +79,39 @@ class AabbTree {
   int depth_ = 0;
 };
 
-template <class Visit>
-void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv, double& t_max,
-                             Visit&& visit) const noexcept {
+// Best-first descent: children whose key beats `bound` are visited, the
+// better one first; the other waits on a stack and is dropped when the bound
+// has meanwhile fallen below its key. key(node, bound, k) says whether the
+// node can beat the bound and sets its key k; visit(first, count, bound)
+// tests a leaf and may lower the bound.
+template <class Key, class Visit>
+void AabbTree::best_first(double& bound, Key&& key, Visit&& visit) const noexcept {
   if (nodes_.empty()) return;
   struct Entry {
     std::uint32_t node;
-    double t;
+    double key;
   };
   Entry stack[96];  // depth is bounded by the median split: log2(n) + 1
   int sp = 0;
-  double t;
-  if (!enter(nodes_[0], a, inv, t_max, t)) return;
+  double k;
+  if (!key(nodes_[0], bound, k)) return;
   std::uint32_t i = 0;
   for (;;) {
     const Node& n = nodes_[i];
     bool next = false;
     if (n.count > 0) {
-      visit(n.index, n.count, t_max);
+      visit(n.index, n.count, bound);
     } else {
       const std::uint32_t l = i + 1, r = n.index;
-      double tl, tr;
-      const bool hl = enter(nodes_[l], a, inv, t_max, tl);
-      const bool hr = enter(nodes_[r], a, inv, t_max, tr);
+      double kl, kr;
+      const bool hl = key(nodes_[l], bound, kl);
+      const bool hr = key(nodes_[r], bound, kr);
       if (hl && hr) {
-        if (tl <= tr) {
-          stack[sp++] = {r, tr};
+        if (kl <= kr) {
+          stack[sp++] = {r, kr};
           i = l;
         } else {
-          stack[sp++] = {l, tl};
+          stack[sp++] = {l, kl};
           i = r;
         }
         next = true;
@@ -115,11 +121,11 @@ void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& in
       }
     }
     if (next) continue;
-    // Pop the nearest pending node that can still beat the best hit.
+    // Pop the nearest pending node that can still beat the bound.
     for (;;) {
       if (sp == 0) return;
       const Entry e = stack[--sp];
-      if (e.t < t_max) {
+      if (e.key < bound) {
         i = e.node;
         break;
       }
@@ -128,50 +134,24 @@ void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& in
 }
 
 template <class Visit>
-void AabbTree::nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& visit) const noexcept {
-  if (nodes_.empty()) return;
-  struct Entry {
-    std::uint32_t node;
-    double d2;
-  };
-  Entry stack[96];
-  int sp = 0;
-  std::uint32_t i = 0;
-  if (box_d2(nodes_[0], x) >= best_d2) return;
-  for (;;) {
-    const Node& n = nodes_[i];
-    bool next = false;
-    if (n.count > 0) {
-      visit(n.index, n.count, best_d2);
-    } else {
-      const std::uint32_t l = i + 1, r = n.index;
-      const double dl = box_d2(nodes_[l], x), dr = box_d2(nodes_[r], x);
-      const bool hl = dl < best_d2, hr = dr < best_d2;
-      if (hl && hr) {
-        if (dl <= dr) {
-          stack[sp++] = {r, dr};
-          i = l;
-        } else {
-          stack[sp++] = {l, dl};
-          i = r;
-        }
-        next = true;
-      } else if (hl || hr) {
-        i = hl ? l : r;
-        next = true;
-      }
-    }
-    if (next) continue;
-    for (;;) {
-      if (sp == 0) return;
-      const Entry e = stack[--sp];
-      if (e.d2 < best_d2) {
-        i = e.node;
-        break;
-      }
-    }
-  }
+void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv, double& t_max,
+                             Visit&& visit) const noexcept {
+  best_first(
+      t_max, [&](const Node& n, double bound, double& t) { return enter(n, a, inv, bound, t); },
+      visit);
 }
+
+template <class Visit>
+void AabbTree::nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& visit) const noexcept {
+  best_first(
+      best_d2,
+      [&](const Node& n, double bound, double& d2) {
+        d2 = box_d2(n, x);
+        return d2 < bound;
+      },
+      visit);
+}
+
 
 template <class Visit>
 void AabbTree::box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
