@@ -27,7 +27,7 @@ Engine::Engine(std::unique_ptr<Device> device, std::unique_ptr<CollisionBackend>
       stabilizer_(std::move(stabilizer)),
       options_(options),
       safety_(device_ ? device_->info() : DeviceInfo{}, options.safety),
-      friction_(device_ ? device_->info() : DeviceInfo{}, options.max_contacts) {
+      friction_(device_ ? device_->info() : DeviceInfo{}) {
   if (!device_ || !collision_ || !stabilizer_)
     throw Error("engine: a device, a collision backend and a stabilizer are all required");
   contacts_.resize(std::max<std::size_t>(1, std::min(options_.max_contacts, collision_->capacity())));
@@ -82,8 +82,9 @@ void Engine::start() {
     throw;
   }
   // The device may only know its real limits once open (the Phantom reads
-  // them from the HD): the safety layer takes them from there.
+  // them from the HD, the rate it accepted): safety and friction take them from there.
   safety_ = SafetyFilter(device_->info(), options_.safety);
+  friction_ = SurfaceFriction(device_->info());
   started_ = true;
   forces_off_ = false;
   stopped_ = false;
