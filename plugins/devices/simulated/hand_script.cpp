@@ -176,17 +176,18 @@ void HandScript::sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noe
   begin_segment();
 }
 
-}  // namespace haptic::plugins::simulated
-
-namespace haptic::plugins::simulated {
-
 void HandScript::turn_force_cycles(double tau_s, double pressing_N) noexcept {
   const ScriptSegment& s = segments_[index_];
+  const double travel = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau_s - turn_tau_), -s.depth_m, s.depth_m);
+  // The reference stopped at max_depth without the hand feeling the force
+  // (no wall within reach, or it gave way): the segment ends there, as a
+  // press to a force does.
+  const bool stuck = std::abs(travel) >= s.depth_m;
   const bool turn = heading_ > 0 ? pressing_N >= s.force_N : pressing_N <= s.low_force_N;
-  if (!turn) return;
-  travel_ = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau_s - turn_tau_), -s.depth_m, s.depth_m);
+  if (!turn && !stuck) return;
+  travel_ = travel;
   turn_tau_ = tau_s;
-  if (heading_ < 0 && ++cycles_done_ >= s.count) {
+  if (stuck || (heading_ < 0 && ++cycles_done_ >= s.count)) {
     start_ += s.direction * travel_;
     t0_ += tau_s;
     ++index_;

@@ -91,7 +91,8 @@ constexpr std::array kForceCyclesKeys{
     ConfigKey{"speed", ConfigType::quantity, "m/s", "5 mm/s", "reference speed both ways", 1e-6, 100.0},
     ConfigKey{"count", ConfigType::integer, "", "1", "press/ease-off cycles", 0, 1e9},
     ConfigKey{"max_depth", ConfigType::quantity, "m", "50 mm",
-              "the reference stays this close to the segment's start", 0.0, 10.0},
+              "the reference stays this close to the segment's start; reaching it ends the segment", 1e-6,
+              10.0},
 };
 constexpr std::array kTapKeys{
     ConfigKey{"direction", ConfigType::vector3, "1", "[0, -1, 0]", "unit tap direction"},

@@ -138,6 +138,25 @@ TEST_CASE("hand: force cycles press to high, ease off to low, count times, in co
   }
 }
 
+TEST_CASE("hand: force cycles with nothing to press end at max_depth; a zero count ends at once",
+          "[simulated][operator][hand]") {
+  auto section = free_device();
+  const nlohmann::json op = {
+      {"type", "hand"},
+      {"script",
+       {{{"type", "force_cycles"}, {"high", "1 N"}, {"low", "0.5 N"}, {"speed", "10 mm/s"}, {"max_depth", "2 mm"},
+         {"count", 3}},
+        {{"type", "force_cycles"}, {"high", "1 N"}, {"low", "0.5 N"}, {"count", 0}},
+        {{"type", "hold"}, {"duration", "5 s"}}}}};
+  auto d = make_device(section, op);
+  auto& hand = hand_of(*d);
+  for (int i = 0; i < 150; ++i) d->advance(1e-3);
+  CHECK(hand.script().segment() == 0);  // 1.5 mm of 2 mm: still pressing the air
+  for (int i = 0; i < 100; ++i) d->advance(1e-3);
+  CHECK(hand.script().segment() == 2);  // ended at 2 mm, and the zero-count segment at once
+  CHECK(hand.reference().y() == Approx(-0.002).margin(1e-5));
+}
+
 TEST_CASE("hand: rigid coupling adds the hand's mass and damping", "[simulated][operator][hand]") {
   auto section = free_device();
   section["initial_velocity"] = {0.0, 0.1, 0.0};

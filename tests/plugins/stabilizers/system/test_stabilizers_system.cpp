@@ -25,6 +25,7 @@ namespace {
 
 struct Trace {
   std::vector<double> t, y, e, contact, f, segment, energy;
+  std::vector<double> true_e;  // penetration of the true (unquantized) handle position, m
   std::vector<double> offset, kd_signal;
   double q = 0.0;
   double first_contact = INFINITY;
@@ -52,6 +53,8 @@ Trace run_fixture(const std::string& fixture, std::vector<std::string> overrides
   tr.f = rec.series("fy_cmd_N");
   tr.segment = rec.series("device.hand_segment");
   tr.energy = rec.series("device.energy_actuator_J");
+  tr.true_e = rec.series("device.true_y_m");
+  for (double& v : tr.true_e) v = -v;  // every fixture's floor is the plane y = 0
   const auto& columns = rec.columns();
   const auto has = [&](const std::string& c) { return std::find(columns.begin(), columns.end(), c) != columns.end(); };
   if (has("stabilizer.offset_N")) tr.offset = rec.series("stabilizer.offset_N");
@@ -158,6 +161,7 @@ namespace {
 // `band`, with the penetration, force and offset at the deepest sample.
 struct ForceCycle {
   double e_m, f_N, offset_N;
+  double true_e_m;    // the true penetration at that sample
   double energy_J;    // actuator work over the cycle (> 0: the VE gave energy)
   bool contact_kept;  // the collision reported contact on every sample
 };
@@ -177,7 +181,7 @@ std::vector<ForceCycle> force_cycles(const Trace& tr, int segment, double mid_N,
     if (above && tr.f[i] < mid_N - band_N) {
       above = false;
       out.push_back({tr.e[deepest], tr.f[deepest], tr.offset.empty() ? 0.0 : tr.offset[deepest],
-                     tr.energy[i] - tr.energy[begin], kept});
+                     tr.true_e[deepest], tr.energy[i] - tr.energy[begin], kept});
       kept = true;
       begin = i;
     }
@@ -229,10 +233,9 @@ TEST_CASE("sfa at 10 N/mm is stable and its displayed stiffness converges to 10 
     // It starts on SFA's soft line, far below k_de ...
     CHECK(cs.front().f_N / cs.front().e_m < 0.2 * k_de);
     // ... never leaves the wall while the offset grows ...
-    for (std::size_t k = 0; k < cs.size(); ++k) {
-      INFO("cycle " << k + 1);
-      CHECK(cs[k].contact_kept);
-    }
+    std::size_t off_wall = 0;
+    for (std::size_t i = 0; i < tr.t.size(); ++i) off_wall += tr.segment[i] == 3 && tr.contact[i] < 0.5;
+    CHECK(off_wall == 0);
     // ... and ends on the k_de line and stays there.
     converged[index] = converged_from(cs, k_de, tr.q);
     INFO("converged from cycle " << converged[index] << " of " << cs.size() << "; last k_d "
@@ -240,6 +243,11 @@ TEST_CASE("sfa at 10 N/mm is stable and its displayed stiffness converges to 10 
     CHECK(converged[index] >= 2);
     CHECK(converged[index] <= (index == 0 ? 30u : 60u));
     CHECK(converged[index] + 10 <= cs.size());  // and stays for 10 cycles or more
+    // What the hand feels over the last 10 cycles, from the true (not
+    // quantized) handle position: the secant stiffness is k_de within 5 %.
+    double f_sum = 0.0, e_sum = 0.0;
+    for (std::size_t k = cs.size() - 10; k < cs.size(); ++k) f_sum += cs[k].f_N, e_sum += cs[k].true_e_m;
+    CHECK(f_sum / e_sum == Approx(k_de).epsilon(0.05));
     ++index;
   }
   CHECK(converged[0] < converged[1]);  // the whole-path reading converges sooner
@@ -328,7 +336,8 @@ TEST_CASE("measure force cycles", "[.measure]") {
     double energy = 0.0;
     for (std::size_t k = 0; k < cs.size(); ++k) {
       energy += cs[k].energy_J;
-      std::cout << "  cycle " << k + 1 << ": k_d " << cs[k].f_N / cs[k].e_m / 1000 << " N/mm, offset "
+      std::cout << "  cycle " << k + 1 << ": k_d " << cs[k].f_N / cs[k].e_m / 1000 << " N/mm (true position "
+                << cs[k].f_N / cs[k].true_e_m / 1000 << "), offset "
                 << cs[k].offset_N << " N, energy " << cs[k].energy_J * 1e3 << " mJ"
                 << (cs[k].contact_kept ? "" : ", contact lost") << "\n";
     }
