@@ -530,6 +530,8 @@ bool MeshShape::contains(const Eigen::Vector3d& x) const noexcept {
   return orientation_ * (x - c).dot(pseudo) < 0.0;
 }
 
+constexpr int kMaxPushSteps = 4;
+
 bool MeshShape::start_inside(const Eigen::Vector3d& p, SegmentHit& hit) const noexcept {
   if (!closed_ && !(r_ > 0.0)) return false;  // an open sheet of zero thickness has no inside
   int k, region;
@@ -553,6 +555,15 @@ bool MeshShape::start_inside(const Eigen::Vector3d& p, SegmentHit& hit) const no
   hit.normal = n;
   hit.point = c + r_ * n;
   hit.feature = feature_of(kk, region);
+  // In a concave fold the point r off the nearest triangle can still be
+  // within r of a neighbour: push off that one too, until clear (a fold of
+  // two or three faces needs as many steps).
+  for (int step = 0; step < kMaxPushSteps && r_ > 0.0; ++step) {
+    if (!nearest(hit.point, r_ * (1.0 - 1e-9), -1, k, c, region, d) || !(d > 1e-12)) break;
+    hit.normal = (hit.point - c) / d;
+    hit.point = c + r_ * hit.normal;
+    hit.feature = feature_of(std::size_t(k), region);
+  }
   return true;
 }
 

@@ -418,6 +418,56 @@ TEST_CASE("closed mesh: a proxy reset inside is pushed out through the nearest s
   CHECK(c[0].depth_m > 0.0489);
 }
 
+// An L-shaped prism, |z| <= 1 cm, section [0,2]x[0,1] + [0,1]x[0,2] cm,
+// wound outward: a closed mesh with a concave (reflex) edge along z at
+// x = y = 1 cm.
+plugins::bullet::MeshData l_prism() {
+  const double c = 0.01, h = 0.01;
+  const Eigen::Vector2d p[6] = {{0, 0}, {2 * c, 0}, {2 * c, c}, {c, c}, {c, 2 * c}, {0, 2 * c}};  // CCW
+  plugins::bullet::MeshData m;
+  for (const auto& q : p) m.vertices.emplace_back(q.x(), q.y(), -h);
+  for (const auto& q : p) m.vertices.emplace_back(q.x(), q.y(), h);
+  const int fan[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}};  // inside the L, CCW seen from +z
+  for (const auto& t : fan) {
+    m.triangles.push_back({t[0] + 6, t[1] + 6, t[2] + 6});  // top, normal +z
+    m.triangles.push_back({t[0], t[2], t[1]});              // bottom, normal -z
+  }
+  for (int i = 0; i < 6; ++i) {  // sides: (a, b, c) with b - a along the edge is outward for a CCW section
+    const int a = i, b = (i + 1) % 6;
+    m.triangles.push_back({a, b, b + 6});
+    m.triangles.push_back({a, b + 6, a + 6});
+  }
+  return m;
+}
+
+TEST_CASE("closed mesh with a concave fold: a reset sphere probe clears both faces", "[bullet]") {
+  const auto mesh = l_prism();
+  const plugins::bullet::MeshShape shape(plugins::bullet::Pose{}, mesh, 1.0, false, 0.0);
+  REQUIRE(shape.closed());
+  const double r = 0.001;
+  for (bool bullet_tree : {false, true}) {
+    auto b = make_mesh_backend(mesh, kK, bullet_tree, r);
+    // 0.5 mm under the inner face y = 1 cm, 0.5 mm from the inner face
+    // x = 1 cm: off the nearest face alone the probe would sit 0.5 mm into
+    // the other one. It must clear both: at x = y = 1 cm + r.
+    const Eigen::Vector3d hip(0.0105, 0.0095, 0.0);
+    b->reset();
+    Contact c[3];
+    const std::size_t n = b->query(hip, c);
+    INFO("bullet tree " << bullet_tree << ", proxy " << b->proxy_position().transpose() * 1e3 << " mm");
+    REQUIRE(n == 2);
+    CHECK(b->proxy_position().x() == Approx(0.01 + r).margin(1e-8));
+    CHECK(b->proxy_position().y() == Approx(0.01 + r).margin(1e-8));
+    double depth_x = 0.0, depth_y = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (c[i].normal_world.isApprox(Eigen::Vector3d::UnitX(), 1e-9)) depth_x = c[i].depth_m;
+      if (c[i].normal_world.isApprox(Eigen::Vector3d::UnitY(), 1e-9)) depth_y = c[i].depth_m;
+    }
+    CHECK(depth_x == Approx(0.01 + r - hip.x()).margin(1e-9));
+    CHECK(depth_y == Approx(0.01 + r - hip.y()).margin(1e-9));
+  }
+}
+
 TEST_CASE("open mesh: a proxy reset under a sheet or inside an open sphere stays free (unchanged)", "[bullet]") {
   // An open sheet has no inside; a sphere with one cell removed is not closed.
   auto sheet = make_mesh_backend(grid(0.1, 4), kK);
