@@ -92,8 +92,7 @@ void HandScript::local(double tau, Eigen::Vector3d& x, Eigen::Vector3d& v) const
       v = s.direction * s.speed_m_per_s;
       break;
     case K::force_cycles: {
-      // Never farther than depth_m in or back from the segment's start.
-      const double d = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau - turn_tau_), -s.depth_m, s.depth_m);
+      const double d = force_cycles_travel(tau);
       x += s.direction * d;
       if (std::abs(d) < s.depth_m) v = s.direction * (heading_ * s.speed_m_per_s);
       break;
@@ -176,9 +175,15 @@ void HandScript::sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noe
   begin_segment();
 }
 
+double HandScript::force_cycles_travel(double tau_s) const noexcept {
+  // Never farther than depth_m in or back from the segment's start.
+  const ScriptSegment& s = segments_[index_];
+  return std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau_s - turn_tau_), -s.depth_m, s.depth_m);
+}
+
 void HandScript::turn_force_cycles(double tau_s, double pressing_N) noexcept {
   const ScriptSegment& s = segments_[index_];
-  const double travel = std::clamp(travel_ + heading_ * s.speed_m_per_s * (tau_s - turn_tau_), -s.depth_m, s.depth_m);
+  const double travel = force_cycles_travel(tau_s);
   // The reference stopped at max_depth without the hand feeling the force
   // (no wall within reach, or it gave way): the segment ends there, as a
   // press to a force does.

@@ -3,7 +3,8 @@
 // after the other (docs/operators.md). Each segment starts where the previous
 // one ended. Time-based segments end after their duration; a press to a
 // force ends when the hand feels that force on the handle, and force cycles
-// (press to a force, ease off to a lower one, again) end after their count.
+// (press to a force, ease off to a lower one, again) end after their count;
+// both end early where the reference reaches their max_depth.
 // After the last segment the reference holds still.
 #include <cstddef>
 #include <vector>
@@ -52,6 +53,7 @@ class HandScript {
   void begin_segment() noexcept;  // prepares segments_[index_] starting at start_, t0_
   void local(double tau_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) const noexcept;
   void advance_to(double t_s) noexcept;
+  double force_cycles_travel(double tau_s) const noexcept;  // m from start_, along the press
   void turn_force_cycles(double tau_s, double pressing_N) noexcept;
 
   std::vector<ScriptSegment> segments_;
