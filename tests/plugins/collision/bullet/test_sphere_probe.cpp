@@ -378,20 +378,25 @@ TEST_CASE("sphere probe: own tree and Bullet's BVH give the same contacts", "[bu
 }
 
 TEST_CASE("closed mesh: a proxy reset inside is pushed out through the nearest surface", "[bullet]") {
-  // The CHAI3D sphere scene's mesh (224 x 224, r = 5 cm). Facets lie inside
-  // the sphere by at most R (1 - cos(a)), a = the angular radius of a cell
-  // (its half diagonal, 2 pi / 224 by pi / 224 at the equator): 6.1 um;
-  // facet normals tilt from the radial by at most a = 0.0157 rad. So the
-  // depth of a HIP 2 mm inside is 2 mm to within R (1 - cos a) + 2 mm (1 -
-  // cos a) < 7 um, and the normal within a of the radial.
+  // A UV sphere of n x n cells, r = 5 cm. Facets lie inside the sphere by
+  // at most R (1 - cos(a)), a = the angular radius of a cell (its half
+  // diagonal, 2 pi / n by pi / n at the equator); facet normals tilt from
+  // the radial by at most a. So the depth of a HIP 2 mm inside is 2 mm to
+  // within (R + 2 mm)(1 - cos a), and the normal within a of the radial:
+  // 64 um and 0.050 rad for n = 71 (7 um and 0.016 rad for the CHAI3D
+  // scene's 224). The scene's file is checked closed; the resets run on the
+  // 71 x 71 sphere built in memory (building a 100k-triangle mesh four times
+  // was most of this test's time under the sanitizers).
   const auto file = haptic::test::source_dir() / "scenes" / "meshes" / "sphere_224x224.obj";
-  const auto data = plugins::bullet::load_mesh(file);
+  CHECK(plugins::bullet::MeshShape(plugins::bullet::Pose{}, plugins::bullet::load_mesh(file), 1.0, false).closed());
+  const int n = 71;
+  const auto data = uv_sphere(0.05, n, n);
   const plugins::bullet::MeshShape shape(plugins::bullet::Pose{}, data, 1.0, false);
   CHECK(shape.closed());
-  const double a = 0.5 * std::hypot(2.0 * M_PI / 224, M_PI / 224);
+  const double a = 0.5 * std::hypot(2.0 * M_PI / n, M_PI / n);
   const double depth_tol = (0.05 + 0.002) * (1.0 - std::cos(a)) + 1e-9;
-  for (double r : {0.0, 0.001}) {
-    for (bool bullet_tree : {false, true}) {
+  for (bool bullet_tree : {false, true}) {
+    for (double r : {0.0, 0.001}) {
       auto b = make_mesh_backend(data, kK, bullet_tree, r);
       for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0.2, 0.3), Eigen::Vector3d(-0.3, 0.8, -0.5),
                                         Eigen::Vector3d(0.1, -0.4, 1.0)}) {
@@ -402,20 +407,21 @@ TEST_CASE("closed mesh: a proxy reset inside is pushed out through the nearest s
         b->reset();
         Contact c[3];
         REQUIRE(b->query(hip, c) >= 1);
-        INFO("r " << r << " depth " << c[0].depth_m);
+        INFO("bullet tree " << bullet_tree << ", r " << r << ", depth " << c[0].depth_m);
         CHECK(std::abs(c[0].depth_m - (0.002 + r)) < depth_tol);
         CHECK(std::acos(std::min(1.0, c[0].normal_world.dot(nrm))) < a);
         CHECK((b->proxy_position() - hip).dot(nrm) > 0.0);  // outside, above the HIP
         // Coming back out releases it.
         CHECK(approach(*b, hip, 0.06 * nrm, 20, c) == 0);
       }
+      if (bullet_tree || r > 0.0) continue;
+      // Deep inside (centre): still out through the nearest facet.
+      b->reset();
+      Contact c[3];
+      REQUIRE(b->query({0.0, 0.0, 0.001}, c) >= 1);
+      CHECK(c[0].depth_m > 0.0489);
     }
   }
-  // Deep inside (centre): still out through the nearest facet.
-  auto b = make_mesh_backend(data, kK);
-  Contact c[3];
-  REQUIRE(b->query({0.0, 0.0, 0.001}, c) >= 1);
-  CHECK(c[0].depth_m > 0.0489);
 }
 
 // An L-shaped prism, |z| <= 1 cm, section [0,2]x[0,1] + [0,1]x[0,2] cm,
