@@ -128,32 +128,23 @@ std::vector<CollisionCase> standard_collision_cases(const std::filesystem::path&
   for (int n : grids) {
     const auto file = work_dir / ("uv_sphere_" + std::to_string(n) + "x" + std::to_string(n) + ".obj");
     write_uv_sphere(file, 0.05, n, n);
-    for (const char* tree : {"aabb", "bullet"}) {
+    const auto add = [&](const std::string& suffix, nlohmann::json collision, double surface_m) {
       CollisionCase c;
       c.triangles = 2LL * n * n;
-      c.name = "sphere_mesh_" + std::to_string(n) + "x" + std::to_string(n) + "_" + tree;
+      c.name = "sphere_mesh_" + std::to_string(n) + "x" + std::to_string(n) + "_" + suffix;
       SceneObject o;
       o.shape = ShapeType::mesh;
       o.mesh_file = file;
       o.material = material;
       c.objects.push_back(o);
-      c.collision = {{"plugin", "bullet"}, {"mesh_tree", tree}};
-      circle_path(c, Eigen::Vector3d::Zero(), 0.05 - kInside, ticks);
+      c.collision = std::move(collision);
+      circle_path(c, Eigen::Vector3d::Zero(), surface_m - kInside, ticks);
       cases.push_back(std::move(c));
-    }
+    };
+    for (const char* tree : {"aabb", "bullet"}) add(tree, {{"plugin", "bullet"}, {"mesh_tree", tree}}, 0.05);
     // The same with a 1 mm sphere probe: the HIP (its centre) 1 mm under the
     // grown surface. The cost grows with (r / triangle size)^2.
-    CollisionCase c;
-    c.triangles = 2LL * n * n;
-    c.name = "sphere_mesh_" + std::to_string(n) + "x" + std::to_string(n) + "_aabb_r1mm";
-    SceneObject o;
-    o.shape = ShapeType::mesh;
-    o.mesh_file = file;
-    o.material = material;
-    c.objects.push_back(o);
-    c.collision = {{"plugin", "bullet"}, {"probe_radius", kProbeRadius}};
-    circle_path(c, Eigen::Vector3d::Zero(), 0.05 + kProbeRadius - kInside, ticks);
-    cases.push_back(std::move(c));
+    add("aabb_r1mm", {{"plugin", "bullet"}, {"probe_radius", kProbeRadius}}, 0.05 + kProbeRadius);
   }
   return cases;
 }

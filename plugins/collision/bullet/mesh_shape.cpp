@@ -286,6 +286,9 @@ struct BulletCallback final : btTriangleCallback {
   int found = -1;
   bool grown = false;
   MeshShape::GrownHit g;
+  BulletCallback(const MeshShape* m, const std::vector<MeshShape::Triangle>* t, const Eigen::Vector3d& from,
+                 const Eigen::Vector3d& to, double t_max, bool grown_probe)
+      : mesh(m), tris(t), a(from), b(to), best(t_max), grown(grown_probe) {}
   void processTriangle(btVector3*, int, int index) override {
     if (grown) {
       if (mesh->grown_crosses(std::size_t(index), a, b - a, (b - a).norm(), best, g)) found = index;
@@ -303,12 +306,7 @@ bool MeshShape::intersect(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
   double best = t_max, side = 1.0;
   int found = -1;
   if (bt_shape_) {
-    BulletCallback cb;
-    cb.mesh = this;
-    cb.tris = &triangles_;
-    cb.a = a;
-    cb.b = b;
-    cb.best = t_max;
+    BulletCallback cb(this, &triangles_, a, b, t_max, false);
     const Eigen::Vector3d end = a + t_max * (b - a);
     bt_shape_->performRaycast(&cb, btVector3(a.x(), a.y(), a.z()), btVector3(end.x(), end.y(), end.z()));
     best = cb.best;
@@ -335,13 +333,7 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
   int found = -1;
   GrownHit g;
   if (bt_shape_) {
-    BulletCallback cb;
-    cb.mesh = this;
-    cb.tris = &triangles_;
-    cb.a = a;
-    cb.b = b;
-    cb.best = t_max;
-    cb.grown = true;
+    BulletCallback cb(this, &triangles_, a, b, t_max, true);
     // Bullet's boxes hold the triangles themselves: sweep a box of half size r.
     const Eigen::Vector3d end = a + t_max * (b - a);
     const btVector3 box(r_, r_, r_);

@@ -38,16 +38,21 @@ TEST_CASE("commands from another thread reach the running servo loop", "[servo][
     CHECK(seen.applied_force_N.y() == Approx(1.0));  // 500 N/m * 2 mm
     REQUIRE(channel.request_swap(std::make_unique<SpringStabilizer>(2.0)));
     wait_for(0.10);
-    CHECK(channel.latest().applied_force_N.y() == Approx(2.0));
+    std::uint64_t sequence_at_100ms = 0;
+    CHECK(channel.latest(&sequence_at_100ms).applied_force_N.y() == Approx(2.0));
     CHECK(channel.collect() == 1);  // the old stabilizer, deleted here, off the servo thread
     Material stiffer;
     stiffer.stiffness_N_per_m = 1000.0;
     REQUIRE(channel.request_material(0, stiffer));
     wait_for(0.15);
     CHECK(channel.latest().applied_force_N.y() == Approx(4.0));
+    // One publication per tick: more after 50 ms more, never more than the
+    // 1 kHz clock allows (a loaded machine skips missed periods, so fewer is
+    // allowed).
     std::uint64_t sequence = 0;
-    channel.latest(&sequence);
-    CHECK(sequence >= 150);
+    const double now_s = channel.latest(&sequence).time_s;
+    CHECK(sequence > sequence_at_100ms);
+    CHECK(sequence <= static_cast<std::uint64_t>(now_s * 1000.0) + 2);
     channel.request_stop();
   });
   const RunReport report = run(engine, o);
