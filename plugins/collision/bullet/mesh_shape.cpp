@@ -277,6 +277,17 @@ void MeshShape::finish_grown(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 namespace {
 
+// Where a + t u (a inside `region`) leaves the region, at most t_max.
+double region_exit(const Eigen::AlignedBox3d& region, const Eigen::Vector3d& a, const Eigen::Vector3d& u,
+                   double t_max) noexcept {
+  double t_exit = t_max;
+  for (int i = 0; i < 3; ++i) {
+    if (u[i] > 0.0) t_exit = std::min(t_exit, (region.max()[i] - a[i]) / u[i]);
+    if (u[i] < 0.0) t_exit = std::min(t_exit, (region.min()[i] - a[i]) / u[i]);
+  }
+  return t_exit;
+}
+
 struct BulletCallback final : btTriangleCallback {
   const MeshShape* mesh;
   const std::vector<MeshShape::Triangle>* tris;
@@ -364,11 +375,7 @@ bool MeshShape::intersect_near(int feature, const Eigen::Vector3d& a, const Eige
   if (begin == end || !region.contains(a)) return intersect(a, b, t_max, hit);
   // Part of the segment inside the region: [0, t_exit].
   const Eigen::Vector3d u = b - a;
-  double t_exit = t_max;
-  for (int i = 0; i < 3; ++i) {
-    if (u[i] > 0.0) t_exit = std::min(t_exit, (region.max()[i] - a[i]) / u[i]);
-    if (u[i] < 0.0) t_exit = std::min(t_exit, (region.min()[i] - a[i]) / u[i]);
-  }
+  const double t_exit = region_exit(region, a, u, t_max);
   // Every triangle crossing that part meets the region, so it is listed: a
   // hit found there is the first hit of the whole segment.
   double best = t_exit, side = 1.0;
@@ -393,11 +400,7 @@ bool MeshShape::intersect_near_grown(int feature, const Eigen::Vector3d& a, cons
   const Eigen::AlignedBox3d& region = near_box_[tri];
   if (begin == end || !region.contains(a)) return intersect_grown(a, b, t_max, hit);
   const Eigen::Vector3d u = b - a;
-  double t_exit = t_max;
-  for (int i = 0; i < 3; ++i) {
-    if (u[i] > 0.0) t_exit = std::min(t_exit, (region.max()[i] - a[i]) / u[i]);
-    if (u[i] < 0.0) t_exit = std::min(t_exit, (region.min()[i] - a[i]) / u[i]);
-  }
+  const double t_exit = region_exit(region, a, u, t_max);
   // Every grown triangle entered in that part has its grown box meeting the
   // region, so it is listed.
   double best = t_exit;
