@@ -36,6 +36,7 @@ target_link_libraries(haptic_engine
 
 add_subdirectory(support)
 add_subdirectory(bench)
+add_subdirectory(view)
 add_subdirectory(cli)
 
 install(TARGETS haptic_engine EXPORT HapticEngineTargets

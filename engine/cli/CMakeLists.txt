@@ -1,6 +1,6 @@
 # The `haptic` command: one file per subcommand, thin over the libraries.
 file(GLOB HAPTIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(haptic ${HAPTIC_CLI_SOURCES})
-target_link_libraries(haptic PRIVATE haptic::engine haptic::bench haptic_allocation_counter CLI11::CLI11)
+target_link_libraries(haptic PRIVATE haptic::engine haptic::bench haptic::view haptic_allocation_counter CLI11::CLI11)
 set_target_properties(haptic PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS haptic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -16,11 +17,16 @@
 #include "haptic/recorder.hpp"
 #include "haptic/rig.hpp"
 #include "haptic/servo_loop.hpp"
+#include "haptic/view/live_source.hpp"
+#include "haptic/view/view_server.hpp"
 
 namespace haptic::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+
+// A viewed run without --duration lasts until it is stopped (115 days).
+constexpr double kUntilStopped_s = 1e7;
 
 extern "C" void on_signal(int) { g_stop.store(true); }
 
@@ -56,6 +62,7 @@ void setup(CLI::App& app) {
     bool fast = false;
     std::string record;
     std::string json;
+    std::string view;
   };
   auto o = std::make_shared<Options>();
   add_scene_options(*cmd, o->scene);
@@ -64,6 +71,10 @@ void setup(CLI::App& app) {
   cmd->add_flag("--fast", o->fast, "Simulate as fast as possible (simulated devices only)");
   cmd->add_option("--record", o->record, "Write the per-tick log to this CSV file")->type_name("FILE.csv");
   cmd->add_option("--json", o->json, "Write the run's figures to this JSON file")->type_name("FILE");
+  cmd->add_option("--view", o->view,
+                  "Serve the live 3-D view at [HOST:]PORT (host 127.0.0.1 unless given); a simulated "
+                  "scene repeats until Stop, Ctrl-C or --duration (docs/view.md)")
+      ->type_name("[HOST:]PORT");
   cmd->callback([o] {
     Scene scene = load(o->scene);
     PluginRegistry& reg = registry(o->scene);
@@ -78,6 +89,21 @@ void setup(CLI::App& app) {
     run_options.duration_s = std::isnan(o->duration_s) ? scene.duration_s : o->duration_s;
     if (!(run_options.duration_s > 0)) throw Error("--duration must be positive");
     run_options.realtime = !o->fast;
+    const bool view = !o->view.empty();
+    if (view) {
+      if (o->fast) throw Error("--view runs in real time (a --fast run is over before a page loads); leave out --fast");
+      if (rig->size() > 1)
+        throw Error("--view shows one device; \"" + scene.file.string() + "\" has " + std::to_string(rig->size()));
+      // A simulated hand's script plays again and again until the page's Stop.
+      if (rig->engine(0).device().is_simulated()) {
+        run_options.repeat_every_s = scene.duration_s;
+        run_options.repeat_seed = scene.seed;
+      }
+      if (std::isnan(o->duration_s)) {
+        if (!o->record.empty()) throw Error("--record with --view needs --duration (the run has no end of its own)");
+        run_options.duration_s = kUntilStopped_s;
+      }
+    }
     run_options.stop_requested = &g_stop;
     const double rate = rig->engine(0).device().info().rate_hz;
     std::unique_ptr<Recorder> recorder;
@@ -86,11 +112,27 @@ void setup(CLI::App& app) {
           rig->record_columns(), static_cast<std::size_t>(std::ceil(run_options.duration_s * rate)) + 1);
       run_options.recorder = recorder.get();
     }
+    ServoChannel channel;
+    std::unique_ptr<view::LiveSource> source;
+    std::unique_ptr<view::ViewServer> server;
+    if (view) {
+      run_options.channel = &channel;
+      source = std::make_unique<view::LiveSource>(scene, reg, channel, rig->engine(0));
+      server = std::make_unique<view::ViewServer>(*source, view::parse_view_address(o->view, "--view"));
+      server->start();
+      std::printf("haptic: view at %s (Ctrl-C or the page's Stop ends the run)\n", server->url().c_str());
+      std::fflush(stdout);
+    }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const RunReport report = run(*rig, run_options);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    if (server) {
+      source->finish(report.stop_reason);
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));  // pages see the run end
+      server->stop();
+    }
 
     std::printf("%s: %zu ticks, %.3f s simulated in %.3f s (%.0fx real time)\n", scene.name.c_str(),
                 report.ticks, report.simulated_s, report.wall_s,
@@ -131,6 +173,11 @@ void setup(CLI::App& app) {
         for (std::size_t i = 0; i < rig->size(); ++i) out["devices"].push_back(rig->name(i));
       }
       std::ofstream(o->json) << out.dump(2) << "\n";
+    }
+    // The page's Stop is how a viewed run ends: not a fault.
+    if (view && channel.stop_requested() && !g_stop.load()) {
+      std::printf("  stopped from the page, with zero force\n");
+      return;
     }
     if (!report.stop_reason.empty()) {
       std::fprintf(stderr, "haptic: stopped with zero force: %s\n", report.stop_reason.c_str());

@@ -10,19 +10,6 @@
 namespace haptic::cli {
 namespace {
 
-const char* shape_name(ShapeType s) {
-  switch (s) {
-    case ShapeType::plane: return "plane";
-    case ShapeType::box: return "box";
-    case ShapeType::sphere: return "sphere";
-    case ShapeType::cylinder: return "cylinder";
-    case ShapeType::capsule: return "capsule";
-    case ShapeType::convex_hull: return "convex_hull";
-    case ShapeType::mesh: return "mesh";
-  }
-  return "?";
-}
-
 void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Check a scene and print what it resolves to");
   auto options = std::make_shared<SceneOptions>();

@@ -794,4 +794,10 @@ Scene load_scene(const fs::path& file, std::span<const std::string> overrides) {
   return parse_scene(read_json(file, file.string(), "scene file"), file, overrides);
 }
 
+const char* shape_name(ShapeType shape) {
+  for (const ShapeInfo& s : shapes())
+    if (s.type == shape) return s.name;
+  return "unknown";
+}
+
 }  // namespace haptic

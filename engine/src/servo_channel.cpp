@@ -1,5 +1,6 @@
 #include "haptic/servo_channel.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 
@@ -8,6 +9,12 @@ namespace haptic {
 namespace {
 // TickRecord holds Eigen vectors, which are not trivially copyable; the
 // seqlock copies this flat image instead.
+void copy_label(char (&out)[ServoChannel::kLabelBytes], std::string_view label) noexcept {
+  const std::size_t n = std::min(label.size(), sizeof out - 1);
+  std::memcpy(out, label.data(), n);
+  out[n] = '\0';
+}
+
 void pack(const TickRecord& r, ServoChannel::Packed& p) noexcept {
   double* d = p.values;
   *d++ = r.time_s;
@@ -33,6 +40,33 @@ TickRecord unpack(const ServoChannel::Packed& p) noexcept {
   r.device.buttons = p.buttons;
   return r;
 }
+
+// The deepest contacts, the stabilizer's signals and the swap state.
+void pack_display(const Engine& engine, ServoChannel::Packed& p) noexcept {
+  const auto contacts = engine.contacts();
+  std::array<std::size_t, 16> order{};
+  const std::size_t n = std::min(contacts.size(), order.size());
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const std::size_t shown = std::min(n, ServoSnapshot::kMaxContacts);
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(shown),
+                    order.begin() + static_cast<std::ptrdiff_t>(n),
+                    [&](std::size_t a, std::size_t b) { return contacts[a].depth_m > contacts[b].depth_m; });
+  for (std::size_t i = 0; i < shown; ++i) {
+    const Contact& c = contacts[order[i]];
+    p.contact_object[i] = c.object;
+    double* v = p.contact_values[i];
+    for (int k = 0; k < 3; ++k) v[k] = c.point_world_m[k];
+    for (int k = 0; k < 3; ++k) v[3 + k] = c.normal_world[k];
+    v[6] = c.depth_m;
+  }
+  p.contacts_shown = shown;
+  // const: Engine::stabilizer() is non-const, but reading signals changes nothing.
+  const Stabilizer& stabilizer = const_cast<Engine&>(engine).stabilizer();
+  p.signal_count = std::min(stabilizer.signal_names().size(), ServoSnapshot::kMaxSignals);
+  stabilizer.read_signals(std::span<double>(p.signals, p.signal_count));
+  p.blend = engine.blend_fraction();
+  p.running = engine.running();
+}
 }  // namespace
 
 static_assert(std::is_trivially_copyable_v<ServoChannel::Packed>);
@@ -43,11 +77,12 @@ ServoChannel::~ServoChannel() {
   collect();
 }
 
-bool ServoChannel::request_swap(std::unique_ptr<Stabilizer> next) {
+bool ServoChannel::request_swap(std::unique_ptr<Stabilizer> next, std::string_view label) {
   if (!next) return false;
   Command c;
   c.type = Command::Type::swap;
   c.stabilizer = next.get();
+  copy_label(c.label, label);
   if (!commands_.push(c)) return false;
   next.release();  // the queue owns it now
   return true;
@@ -70,14 +105,19 @@ bool ServoChannel::request_stop() {
 }
 
 std::size_t ServoChannel::collect() {
+  // The retired queue has one consumer: whoever holds `collecting_`.
+  if (collecting_.exchange(true, std::memory_order_acquire)) return 0;
   std::size_t n = 0;
   Stabilizer* s = nullptr;
   while (retired_.pop(s)) {
     delete s;
     ++n;
   }
+  collecting_.store(false, std::memory_order_release);
   return n;
 }
+
+void ServoChannel::set_label(std::string_view label) noexcept { copy_label(label_, label); }
 
 void ServoChannel::apply(Engine& engine) noexcept {
   Command c;
@@ -85,6 +125,8 @@ void ServoChannel::apply(Engine& engine) noexcept {
     switch (c.type) {
       case Command::Type::swap:
         retire(engine.swap_stabilizer(std::unique_ptr<Stabilizer>(c.stabilizer)));
+        std::memcpy(label_, c.label, sizeof label_);
+        ++swaps_;
         break;
       case Command::Type::material:
         engine.collision().set_material(c.object, c.material);
@@ -103,18 +145,21 @@ void ServoChannel::retire(std::unique_ptr<Stabilizer> stabilizer) noexcept {
   if (stabilizer && retired_.push(stabilizer.get())) stabilizer.release();
 }
 
-void ServoChannel::publish(const TickRecord& record) noexcept {
+void ServoChannel::publish(const Engine& engine) noexcept {
+  Packed image;
+  pack(engine.last(), image);
+  pack_display(engine, image);
+  image.swaps = swaps_;
+  std::memcpy(image.label, label_, sizeof image.label);
   const std::uint64_t s = sequence_.load(std::memory_order_relaxed);
   sequence_.store(s + 1, std::memory_order_relaxed);
   std::atomic_thread_fence(std::memory_order_release);
-  Packed image;
-  pack(record, image);
   std::memcpy(&record_, &image, sizeof image);
   std::atomic_thread_fence(std::memory_order_release);
   sequence_.store(s + 2, std::memory_order_release);
 }
 
-TickRecord ServoChannel::latest(std::uint64_t* sequence) const {
+ServoChannel::Packed ServoChannel::read(std::uint64_t& sequence) const noexcept {
   Packed copy;
   for (;;) {
     const std::uint64_t before = sequence_.load(std::memory_order_acquire);
@@ -122,10 +167,39 @@ TickRecord ServoChannel::latest(std::uint64_t* sequence) const {
     std::memcpy(&copy, &record_, sizeof copy);
     std::atomic_thread_fence(std::memory_order_acquire);
     if (sequence_.load(std::memory_order_relaxed) == before) {
-      if (sequence) *sequence = before / 2;
-      return unpack(copy);
+      sequence = before / 2;
+      return copy;
     }
   }
+}
+
+TickRecord ServoChannel::latest(std::uint64_t* sequence) const {
+  std::uint64_t n = 0;
+  const Packed copy = read(n);
+  if (sequence) *sequence = n;
+  return unpack(copy);
+}
+
+ServoSnapshot ServoChannel::snapshot() const {
+  ServoSnapshot out;
+  const Packed p = read(out.sequence);
+  out.tick = unpack(p);
+  out.contacts_shown = std::min(p.contacts_shown, ServoSnapshot::kMaxContacts);
+  for (std::size_t i = 0; i < out.contacts_shown; ++i) {
+    Contact& c = out.contacts[i];
+    const double* v = p.contact_values[i];
+    c.object = p.contact_object[i];
+    c.point_world_m = Eigen::Vector3d(v[0], v[1], v[2]);
+    c.normal_world = Eigen::Vector3d(v[3], v[4], v[5]);
+    c.depth_m = v[6];
+  }
+  out.signal_count = std::min(p.signal_count, ServoSnapshot::kMaxSignals);
+  std::copy_n(p.signals, out.signal_count, out.signals.begin());
+  out.stabilizer = std::string(p.label, strnlen(p.label, sizeof p.label));
+  out.blend = p.blend;
+  out.swaps = p.swaps;
+  out.running = p.running;
+  return out;
 }
 
 }  // namespace haptic

@@ -72,6 +72,7 @@ struct Loop {
   std::vector<double> row;
   std::vector<double> errors_us;  // reserved: push_back never allocates in the loop
   std::size_t ticks = 0;
+  std::size_t repeat_ticks = 0;  // 0 = never
   std::int64_t last_start_ns = 0;
 
   bool stop_requested() const {
@@ -96,13 +97,21 @@ struct Loop {
       rig.emergency_stop("stop requested (signal or application)");
       return false;
     }
+    if (repeat_ticks != 0 && ticks != 0 && ticks % repeat_ticks == 0) {
+      try {
+        rig.engine(0).reset(options.repeat_seed);
+      } catch (...) {
+        rig.emergency_stop("the scene could not be reset to repeat it");
+        return false;
+      }
+    }
     if (options.channel) options.channel->apply(rig.engine(0));
     if (!rig.tick(period_s)) return false;
     if (options.recorder) {
       rig.record_row(row);
       options.recorder->push(row);
     }
-    if (options.channel) options.channel->publish(rig.engine(0).last());
+    if (options.channel) options.channel->publish(rig.engine(0));
     ++ticks;
     return ticks < max_ticks;
   }
@@ -134,6 +143,9 @@ RunReport run(Rig& rig, const RunOptions& options) {
   RunReport report;
   const auto wall_start = std::chrono::steady_clock::now();
   if (rig.size() > 1) {
+    if (options.repeat_every_s > 0)
+      throw Error("servo loop: repeating a scene drives one engine; this rig has " + std::to_string(rig.size()) +
+                  " devices");
     if (options.channel)
       throw Error("servo loop: a ServoChannel drives one engine; this rig has " + std::to_string(rig.size()) +
                   " devices");
@@ -156,7 +168,9 @@ RunReport run(Rig& rig, const RunOptions& options) {
   Loop loop{rig, options, 1.0 / rate,
             static_cast<std::size_t>(std::llround(options.duration_s * rate)),
             std::vector<double>(rig.record_columns().size()), {}};
-  loop.errors_us.reserve(loop.max_ticks + 1);
+  loop.errors_us.reserve(std::min(loop.max_ticks, kMaxPeriodSamples) + 1);
+  if (options.repeat_every_s > 0)
+    loop.repeat_ticks = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(options.repeat_every_s * rate)));
   Device& device = engine.device();
   if (loop.max_ticks == 0) {
     // nothing to run

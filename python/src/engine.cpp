@@ -142,7 +142,7 @@ class PyEngine {
     if (pending_advance_s_ > 0) e.device().advance(pending_advance_s_);
     channel_.apply(e);
     const bool ok = e.tick(dt);
-    channel_.publish(e.last());
+    channel_.publish(e);
     pending_advance_s_ = dt;
     channel_.collect();
     return ok;

@@ -78,6 +78,11 @@ class BOOST_SYMBOL_VISIBLE Engine {
   std::unique_ptr<Stabilizer> swap_stabilizer(std::unique_ptr<Stabilizer> next) noexcept;
   // The previous stabilizer once its blend has finished (null otherwise).
   std::unique_ptr<Stabilizer> take_retired() noexcept;
+  // How far the current swap's cross-fade has come: 0 -> 1; 1 when none.
+  double blend_fraction() const noexcept {
+    if (!blending_from_ || options_.swap_blend_s <= 0.0) return 1.0;
+    return blend_elapsed_s_ >= options_.swap_blend_s ? 1.0 : blend_elapsed_s_ / options_.swap_blend_s;
+  }
 
   // Back to the initial state (device with `seed`, proxy, stabilizer, safety,
   // time), for exact replays.

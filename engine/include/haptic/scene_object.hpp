@@ -7,12 +7,16 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <boost/config.hpp>
 
 #include "haptic/material.hpp"
 
 namespace haptic {
 
 enum class ShapeType { plane, box, sphere, cylinder, capsule, convex_hull, mesh };
+
+// The shape's name in a scene file: "plane", "box", ..., "convex_hull", "mesh".
+BOOST_SYMBOL_VISIBLE const char* shape_name(ShapeType shape);
 
 struct SceneObject {
   std::string name;

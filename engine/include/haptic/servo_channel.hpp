@@ -5,10 +5,13 @@
 // seqlock, so a reader never blocks the servo thread. Stabilizers replaced by
 // a swap come back through a second queue and are deleted off the servo
 // thread (collect()).
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include <boost/config.hpp>
 #include <boost/lockfree/spsc_queue.hpp>
@@ -16,6 +19,23 @@
 #include "haptic/engine.hpp"
 
 namespace haptic {
+
+// What a display needs of one tick, beyond the TickRecord: the deepest
+// contacts, the active stabilizer's signals, and which stabilizer that is.
+struct ServoSnapshot {
+  static constexpr std::size_t kMaxContacts = 4;
+  static constexpr std::size_t kMaxSignals = 8;
+  TickRecord tick;
+  std::array<Contact, kMaxContacts> contacts{};  // deepest first
+  std::size_t contacts_shown = 0;
+  std::array<double, kMaxSignals> signals{};     // in the order of the stabilizer's signal_names()
+  std::size_t signal_count = 0;
+  std::string stabilizer;  // the label of the active stabilizer (set_label / request_swap)
+  double blend = 1.0;      // 0 -> 1 during a swap's cross-fade
+  std::uint64_t swaps = 0; // swaps the servo thread has applied
+  bool running = false;
+  std::uint64_t sequence = 0;  // ticks published
+};
 
 class BOOST_SYMBOL_VISIBLE ServoChannel {
  public:
@@ -26,29 +46,47 @@ class BOOST_SYMBOL_VISIBLE ServoChannel {
 
   // Application side (one producer thread). Each returns false when the
   // queue is full (the command is not taken).
-  bool request_swap(std::unique_ptr<Stabilizer> next);
+  // `label` (at most 47 bytes kept) names the stabilizer in snapshots once
+  // the servo thread has applied the swap.
+  bool request_swap(std::unique_ptr<Stabilizer> next, std::string_view label = {});
   bool request_material(std::size_t object, const Material& material);
   bool request_stop();
   // The latest published tick; `sequence` (optional) receives how many ticks
   // have been published.
   TickRecord latest(std::uint64_t* sequence = nullptr) const;
+  // The latest published tick with its contacts, signals and stabilizer.
+  ServoSnapshot snapshot() const;
+  // Names the stabilizer the engine starts with (before the run starts).
+  void set_label(std::string_view label) noexcept;
   // Deletes the stabilizers the servo thread has retired. Returns how many.
+  // Safe from several application threads (one collects, the others return 0).
   std::size_t collect();
 
   // Servo side: apply queued commands to the engine (at the tick boundary,
   // before Engine::tick) and publish the tick after it. Never allocate.
   void apply(Engine& engine) noexcept;
-  void publish(const TickRecord& record) noexcept;
+  void publish(const Engine& engine) noexcept;
   bool stop_requested() const noexcept { return stop_.load(std::memory_order_acquire); }
 
-  // The bytes the seqlock copies: a TickRecord flattened.
+  static constexpr std::size_t kLabelBytes = 48;  // with the terminating zero
+  // The bytes the seqlock copies: a snapshot flattened.
   struct Packed {
     double values[18] = {};
     std::size_t contact_count = 0;
     std::uint32_t buttons = 0;
+    int contact_object[ServoSnapshot::kMaxContacts] = {};
+    double contact_values[ServoSnapshot::kMaxContacts][7] = {};  // point, normal, depth
+    std::size_t contacts_shown = 0;
+    double signals[ServoSnapshot::kMaxSignals] = {};
+    std::size_t signal_count = 0;
+    double blend = 1.0;
+    std::uint64_t swaps = 0;
+    bool running = false;
+    char label[kLabelBytes] = {};
   };
 
  private:
+  Packed read(std::uint64_t& sequence) const noexcept;
   void retire(std::unique_ptr<Stabilizer> stabilizer) noexcept;
 
   struct Command {
@@ -56,11 +94,16 @@ class BOOST_SYMBOL_VISIBLE ServoChannel {
     Stabilizer* stabilizer = nullptr;  // owned while in the queue
     std::size_t object = 0;
     Material material;
+    char label[kLabelBytes] = {};
   };
   static constexpr std::size_t kCapacity = 64;
   boost::lockfree::spsc_queue<Command, boost::lockfree::capacity<kCapacity>> commands_;
   boost::lockfree::spsc_queue<Stabilizer*, boost::lockfree::capacity<kCapacity>> retired_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> collecting_{false};
+  // Servo side: the active stabilizer's label and the swaps applied.
+  char label_[kLabelBytes] = {};
+  std::uint64_t swaps_ = 0;
   // Seqlock: odd while the servo thread writes `record_`.
   std::atomic<std::uint64_t> sequence_{0};
   Packed record_;

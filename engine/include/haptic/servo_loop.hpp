@@ -35,7 +35,18 @@ struct RunOptions {
   // Commands from application threads, applied at tick boundaries, and the
   // latest tick published back (optional).
   ServoChannel* channel = nullptr;
+  // One engine: every `repeat_every_s` of run time the engine is reset with
+  // `repeat_seed` (device, proxy, stabilizer state; a swapped stabilizer and
+  // changed materials stay), so a simulated hand's script plays again. 0 =
+  // never. The reset runs on the servo thread between two ticks; it is for
+  // simulated devices, whose reset is not held to the tick's no-allocation rule.
+  double repeat_every_s = 0.0;
+  std::uint64_t repeat_seed = 0;
 };
+
+// Period statistics cover at most this many ticks (the first ones): a run
+// without end must not grow its memory.
+inline constexpr std::size_t kMaxPeriodSamples = 1'000'000;
 
 struct RunReport {
   std::size_t ticks = 0;

@@ -90,8 +90,60 @@ TEST_CASE("applying commands and publishing do not allocate on the servo thread"
     channel.apply(engine);
     REQUIRE(engine.tick(1e-3));
     engine.device().advance(1e-3);
-    channel.publish(engine.last());
+    channel.publish(engine);
   }
   CHECK(scope.allocations() == 0);
   CHECK(channel.latest().applied_force_N.y() == Approx(3.0 * 800 * 0.001));
+}
+
+TEST_CASE("a snapshot carries the contacts, the signals and the stabilizer's label through a swap",
+          "[servo][channel][snapshot]") {
+  EngineOptions eo;
+  eo.swap_blend_s = 0.01;  // 10 ticks
+  Engine engine(std::make_unique<ScriptedDevice>(-0.002, 0.0), std::make_unique<FloorCollision>(500.0),
+                std::make_unique<SpringStabilizer>(), eo);
+  ServoChannel channel;
+  channel.set_label("spring");
+  engine.start();
+  auto step = [&] {
+    channel.apply(engine);
+    REQUIRE(engine.tick(1e-3));
+    engine.device().advance(1e-3);
+    channel.publish(engine);
+  };
+  step();
+  ServoSnapshot s = channel.snapshot();
+  CHECK(s.stabilizer == "spring");
+  CHECK(s.swaps == 0);
+  CHECK(s.blend == 1.0);
+  CHECK(s.running);
+  CHECK(s.sequence == 1);
+  REQUIRE(s.contacts_shown == 1);
+  CHECK(s.contacts[0].object == 0);
+  CHECK(s.contacts[0].normal_world.isApprox(Eigen::Vector3d::UnitY()));
+  CHECK(s.contacts[0].depth_m == Approx(0.002));
+  REQUIRE(s.signal_count == 1);  // SpringStabilizer's last_depth_m
+  CHECK(s.signals[0] == Approx(0.002));
+  CHECK(s.tick.applied_force_N.y() == Approx(1.0));
+
+  REQUIRE(channel.request_swap(std::make_unique<SpringStabilizer>(2.0), "double spring"));
+  step();  // applied at this tick boundary: the blend starts
+  s = channel.snapshot();
+  CHECK(s.stabilizer == "double spring");
+  CHECK(s.swaps == 1);
+  CHECK(s.blend == Approx(0.1));
+  CHECK(s.tick.applied_force_N.y() == Approx(1.1));  // 10 % of the way from 1 N to 2 N
+  for (int i = 0; i < 9; ++i) step();
+  s = channel.snapshot();
+  CHECK(s.blend == 1.0);
+  CHECK(s.tick.applied_force_N.y() == Approx(2.0));
+  CHECK(s.sequence == 11);
+
+  // A label longer than the channel keeps is cut, never overrun.
+  REQUIRE(channel.request_swap(std::make_unique<SpringStabilizer>(1.0), std::string(200, 'x')));
+  step();
+  CHECK(channel.snapshot().stabilizer == std::string(ServoChannel::kLabelBytes - 1, 'x'));
+  engine.stop();
+  channel.publish(engine);
+  CHECK_FALSE(channel.snapshot().running);
 }

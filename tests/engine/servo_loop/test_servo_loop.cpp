@@ -45,6 +45,41 @@ TEST_CASE("a fast run ticks duration times rate and logs every tick", "[servo]")
   CHECK(recorder.at(249, recorder.column("device.true_y_m")) == Approx(0.001 - 0.01 * 0.249));
 }
 
+TEST_CASE("a repeating run resets the engine every period of the scene and replays it exactly", "[servo]") {
+  auto r = rig(0.001, -0.02);  // from 1 mm above the floor, down at 20 mm/s
+  Recorder recorder(r.engine->record_columns(), 1000);
+  RunOptions o;
+  o.duration_s = 0.25;
+  o.repeat_every_s = 0.1;
+  o.recorder = &recorder;
+  const RunReport report = run(*r.engine, o);
+  REQUIRE(report.ticks == 250);
+  REQUIRE(report.stop_reason.empty());
+  // Rows 100-199 and 200-249 are rows 0-99 again, every column, bit for bit.
+  const auto& columns = recorder.columns();
+  for (std::size_t row = 100; row < 250; ++row)
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      INFO("row " << row << ", column " << columns[c]);
+      REQUIRE(recorder.at(row, c) == recorder.at(row % 100, c));
+    }
+  // Within one repetition the hand went 2 mm down, 1 mm into the floor.
+  CHECK(recorder.at(99, recorder.column("device.true_y_m")) == Approx(0.001 - 0.02 * 0.099));
+  CHECK(recorder.at(99, recorder.column("fy_N")) > 0.0);
+}
+
+TEST_CASE("a rig of several devices cannot repeat", "[servo]") {
+  auto a = rig();
+  auto b = rig();
+  std::vector<std::unique_ptr<Engine>> engines;
+  engines.push_back(std::move(a.engine));
+  engines.push_back(std::move(b.engine));
+  haptic::Rig two({"a", "b"}, std::move(engines));
+  RunOptions o;
+  o.duration_s = 0.01;
+  o.repeat_every_s = 0.005;
+  CHECK_THROWS_WITH(run(two, o), Catch::Contains("repeating a scene drives one engine; this rig has 2 devices"));
+}
+
 TEST_CASE("a real-time run reports ordered period statistics", "[servo]") {
   auto r = rig();
   RunOptions o;

@@ -1,0 +1,10 @@
+# Runs `HAPTIC ARGS...` and checks that it fails with a message holding EXPECT.
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${HAPTIC} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 30)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "haptic ${ARGS} succeeded; expected it to fail with: ${EXPECT}\n${out}${err}")
+endif()
+string(FIND "${out}${err}" "${EXPECT}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "haptic ${ARGS} failed (${rc}) without the message \"${EXPECT}\":\n${out}${err}")
+endif()
