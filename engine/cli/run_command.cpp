@@ -96,6 +96,9 @@ void setup(CLI::App& app) {
         throw Error("--view shows one device; \"" + scene.file.string() + "\" has " + std::to_string(rig->size()));
       // A simulated hand's script plays again and again until the page's Stop.
       if (rig->engine(0).device().is_simulated()) {
+        if (!o->record.empty())
+          throw Error("--record with --view: a viewed simulated scene repeats, and its log's time would start "
+                      "over at each repetition; record without --view, then play the log with haptic view");
         run_options.repeat_every_s = scene.duration_s;
         run_options.repeat_seed = scene.seed;
       }
@@ -117,6 +120,7 @@ void setup(CLI::App& app) {
     std::unique_ptr<view::ViewServer> server;
     if (view) {
       run_options.channel = &channel;
+      rig->start();  // first: an opened device may report another rate, force limit or workspace
       source = std::make_unique<view::LiveSource>(scene, reg, channel, rig->engine(0));
       server = std::make_unique<view::ViewServer>(*source, view::parse_view_address(o->view, "--view"));
       server->start();
@@ -174,8 +178,8 @@ void setup(CLI::App& app) {
       }
       std::ofstream(o->json) << out.dump(2) << "\n";
     }
-    // The page's Stop is how a viewed run ends: not a fault.
-    if (view && channel.stop_requested() && !g_stop.load()) {
+    // The page's Stop is how a viewed run ends: not a fault (unless a fault came first).
+    if (view && report.stopped_on_request && channel.stop_requested() && !g_stop.load()) {
       std::printf("  stopped from the page, with zero force\n");
       return;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <thread>
 #include <type_traits>
 
 namespace haptic {
@@ -11,7 +12,7 @@ namespace {
 // seqlock copies this flat image instead.
 void copy_label(char (&out)[ServoChannel::kLabelBytes], std::string_view label) noexcept {
   const std::size_t n = std::min(label.size(), sizeof out - 1);
-  std::memcpy(out, label.data(), n);
+  if (n) std::memcpy(out, label.data(), n);  // an empty view's data() may be null
   out[n] = '\0';
 }
 
@@ -39,6 +40,15 @@ TickRecord unpack(const ServoChannel::Packed& p) noexcept {
   r.contact_count = p.contact_count;
   r.device.buttons = p.buttons;
   return r;
+}
+
+// (1 - w) a + w b, field by field.
+Material mix(const Material& a, const Material& b, double w) noexcept {
+  Material m;
+  m.stiffness_N_per_m = a.stiffness_N_per_m + w * (b.stiffness_N_per_m - a.stiffness_N_per_m);
+  m.damping_N_s_per_m = a.damping_N_s_per_m + w * (b.damping_N_s_per_m - a.damping_N_s_per_m);
+  m.friction = a.friction + w * (b.friction - a.friction);
+  return m;
 }
 
 // The deepest contacts, the stabilizer's signals and the swap state.
@@ -88,11 +98,15 @@ bool ServoChannel::request_swap(std::unique_ptr<Stabilizer> next, std::string_vi
   return true;
 }
 
-bool ServoChannel::request_material(std::size_t object, const Material& material) {
+bool ServoChannel::request_material(std::size_t object, const Material& material, const Material* from) {
   Command c;
   c.type = Command::Type::material;
   c.object = object;
   c.material = material;
+  if (from) {
+    c.from = *from;
+    c.ramp = true;
+  }
   return commands_.push(c);
 }
 
@@ -129,7 +143,13 @@ void ServoChannel::apply(Engine& engine) noexcept {
         ++swaps_;
         break;
       case Command::Type::material:
-        engine.collision().set_material(c.object, c.material);
+        if (c.ramp && engine.options().swap_blend_s > 0.0) {
+          start_ramp(engine, c);
+        } else {
+          for (auto& r : ramps_)
+            if (r.object == c.object) r.active = false;  // a step ends a ramp under way
+          engine.collision().set_material(c.object, c.material);
+        }
         break;
       case Command::Type::stop:
         stop_.store(true, std::memory_order_release);
@@ -137,6 +157,36 @@ void ServoChannel::apply(Engine& engine) noexcept {
     }
   }
   retire(engine.take_retired());
+  advance_ramps(engine);
+}
+
+void ServoChannel::start_ramp(Engine& engine, const Command& c) noexcept {
+  MaterialRamp* slot = nullptr;
+  for (auto& r : ramps_)
+    if (r.active && r.object == c.object) slot = &r;  // a new target for a ramping object
+  for (auto& r : ramps_)
+    if (!slot && !r.active) slot = &r;
+  if (!slot) {
+    engine.collision().set_material(c.object, c.material);
+    return;
+  }
+  // From where a ramp under way has got to, else from the caller's material.
+  const Material from = slot->active
+                            ? mix(slot->from, slot->to, std::min(1.0, slot->elapsed_s / engine.options().swap_blend_s))
+                            : c.from;
+  *slot = MaterialRamp{c.object, from, c.material, 0.0, true};
+}
+
+void ServoChannel::advance_ramps(Engine& engine) noexcept {
+  const double blend_s = engine.options().swap_blend_s;
+  const double period_s = 1.0 / engine.device().info().rate_hz;  // apply() runs once per tick
+  for (auto& r : ramps_) {
+    if (!r.active) continue;
+    r.elapsed_s += period_s;
+    const double w = std::min(1.0, r.elapsed_s / blend_s);
+    engine.collision().set_material(r.object, mix(r.from, r.to, w));
+    if (w >= 1.0) r.active = false;
+  }
 }
 
 void ServoChannel::retire(std::unique_ptr<Stabilizer> stabilizer) noexcept {
@@ -161,7 +211,10 @@ void ServoChannel::publish(const Engine& engine) noexcept {
 
 ServoChannel::Packed ServoChannel::read(std::uint64_t& sequence) const noexcept {
   Packed copy;
-  for (;;) {
+  for (unsigned tries = 1;; ++tries) {
+    // A reader without real-time priority may have preempted the servo
+    // thread mid-write: after a few tries, give it the core back.
+    if (tries % 64 == 0) std::this_thread::yield();
     const std::uint64_t before = sequence_.load(std::memory_order_acquire);
     if (before & 1) continue;  // a write is in progress
     std::memcpy(&copy, &record_, sizeof copy);

@@ -72,8 +72,8 @@ struct Loop {
   std::vector<double> row;
   std::vector<double> errors_us;  // reserved: push_back never allocates in the loop
   std::size_t ticks = 0;
-  std::size_t repeat_ticks = 0;  // 0 = never
   std::int64_t last_start_ns = 0;
+  bool stopped_on_request = false;
 
   bool stop_requested() const {
     return (options.stop_requested && options.stop_requested->load(std::memory_order_relaxed)) ||
@@ -94,10 +94,14 @@ struct Loop {
   // One tick at a boundary: commands, tick, log, publish. False = stop.
   bool step(double period_s) {
     if (stop_requested()) {
+      if (rig.running()) stopped_on_request = true;  // not after a fault
       rig.emergency_stop("stop requested (signal or application)");
       return false;
     }
-    if (repeat_ticks != 0 && ticks != 0 && ticks % repeat_ticks == 0) {
+    // By the engine's clock, not by ticks: periods skipped after an overrun
+    // still count, so a repetition never outruns the scene's script.
+    if (options.repeat_every_s > 0 && ticks != 0 &&
+        rig.engine(0).last().time_s + 0.5 * nominal_s > options.repeat_every_s) {
       try {
         rig.engine(0).reset(options.repeat_seed);
       } catch (...) {
@@ -169,8 +173,6 @@ RunReport run(Rig& rig, const RunOptions& options) {
             static_cast<std::size_t>(std::llround(options.duration_s * rate)),
             std::vector<double>(rig.record_columns().size()), {}};
   loop.errors_us.reserve(std::min(loop.max_ticks, kMaxPeriodSamples) + 1);
-  if (options.repeat_every_s > 0)
-    loop.repeat_ticks = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(options.repeat_every_s * rate)));
   Device& device = engine.device();
   if (loop.max_ticks == 0) {
     // nothing to run
@@ -186,7 +188,10 @@ RunReport run(Rig& rig, const RunOptions& options) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     device.stop_scheduler();
-    if (loop.stop_requested() && engine.running()) engine.emergency_stop("stop requested (signal or application)");
+    if (loop.stop_requested() && engine.running()) {
+      loop.stopped_on_request = true;
+      engine.emergency_stop("stop requested (signal or application)");
+    }
   } else if (!options.realtime) {
     // As fast as possible: the simulated devices' clocks are the only clocks.
     while (loop.step(loop.nominal_s)) rig.advance(loop.nominal_s);
@@ -226,6 +231,7 @@ RunReport run(Rig& rig, const RunOptions& options) {
   }
   report.ticks = loop.ticks;
   report.stop_reason = rig.fault();
+  report.stopped_on_request = loop.stopped_on_request;
   rig.stop();
   if (options.channel) options.channel->collect();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -49,7 +49,11 @@ class BOOST_SYMBOL_VISIBLE ServoChannel {
   // `label` (at most 47 bytes kept) names the stabilizer in snapshots once
   // the servo thread has applied the swap.
   bool request_swap(std::unique_ptr<Stabilizer> next, std::string_view label = {});
-  bool request_material(std::size_t object, const Material& material);
+  // With `from` (the object's material now), the servo thread ramps from it
+  // to `material` over the engine's swap_blend_s, as a swap is blended: a
+  // stiffer wall under a pressing hand must not step the force. Without, the
+  // material changes at the next tick.
+  bool request_material(std::size_t object, const Material& material, const Material* from = nullptr);
   bool request_stop();
   // The latest published tick; `sequence` (optional) receives how many ticks
   // have been published.
@@ -94,8 +98,20 @@ class BOOST_SYMBOL_VISIBLE ServoChannel {
     Stabilizer* stabilizer = nullptr;  // owned while in the queue
     std::size_t object = 0;
     Material material;
+    Material from;
+    bool ramp = false;
     char label[kLabelBytes] = {};
   };
+  // A material on its way from one value to another (servo side).
+  struct MaterialRamp {
+    std::size_t object = 0;
+    Material from, to;
+    double elapsed_s = 0.0;
+    bool active = false;
+  };
+  static constexpr std::size_t kMaxRamps = 8;  // more at once: the newest steps
+  void start_ramp(Engine& engine, const Command& c) noexcept;
+  void advance_ramps(Engine& engine) noexcept;
   static constexpr std::size_t kCapacity = 64;
   boost::lockfree::spsc_queue<Command, boost::lockfree::capacity<kCapacity>> commands_;
   boost::lockfree::spsc_queue<Stabilizer*, boost::lockfree::capacity<kCapacity>> retired_;
@@ -104,6 +120,7 @@ class BOOST_SYMBOL_VISIBLE ServoChannel {
   // Servo side: the active stabilizer's label and the swaps applied.
   char label_[kLabelBytes] = {};
   std::uint64_t swaps_ = 0;
+  std::array<MaterialRamp, kMaxRamps> ramps_{};
   // Seqlock: odd while the servo thread writes `record_`.
   std::atomic<std::uint64_t> sequence_{0};
   Packed record_;

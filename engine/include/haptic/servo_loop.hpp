@@ -54,6 +54,7 @@ struct RunReport {
   double wall_s = 0.0;
   PeriodStats period;
   std::string stop_reason;  // "" when the duration elapsed
+  bool stopped_on_request = false;  // a stop request (not a fault) ended the run
 };
 
 BOOST_SYMBOL_VISIBLE RunReport run(Engine& engine, const RunOptions& options);

@@ -56,8 +56,7 @@ void LiveSource::finish(const std::string& fault) {
 }
 
 std::filesystem::path LiveSource::mesh_file(std::size_t index) const {
-  if (index >= scene_.objects.size() || scene_.objects[index].shape != ShapeType::mesh) return {};
-  return scene_.objects[index].mesh_file;
+  return view::mesh_file(scene_.objects, index);
 }
 
 nlohmann::json LiveSource::command(const nlohmann::json& message, std::vector<nlohmann::json>& broadcast) {
@@ -79,9 +78,8 @@ nlohmann::json LiveSource::swap(const nlohmann::json& message) {
     return reply(message, false, "swap needs \"stabilizer\": the name of a stabilizer plugin");
   const std::string name = message["stabilizer"].get<std::string>();
   if (std::find(summary_.stabilizers.begin(), summary_.stabilizers.end(), name) == summary_.stabilizers.end()) {
-    std::string found;
-    for (const auto& s : summary_.stabilizers) found += (found.empty() ? "" : ", ") + s;
-    return reply(message, false, "unknown stabilizer \"" + name.substr(0, 64) + "\"; the registry found: " + found);
+    return reply(message, false,
+                 "unknown stabilizer \"" + name.substr(0, 64) + "\"; the registry found: " + join(summary_.stabilizers));
   }
   // The scene's keys the new plugin knows (kv, ...) are kept, as `run --stabilizer` does.
   Scene next = scene_;
@@ -118,20 +116,34 @@ nlohmann::json LiveSource::stiffness(const nlohmann::json& message, std::vector<
   material.stiffness_N_per_m = k;
   std::uint64_t sequence = 0;
   const TickRecord now = channel_.latest(&sequence);
-  if (!channel_.request_material(i, material))
+  if (!channel_.request_material(i, material, &object.material))
     return reply(message, false, "the servo loop's command queue is full; nothing was changed, try again");
-  // The result is read 100 ms of ticks later, when the hand has settled a little.
+  // The servo thread ramps the material over the blend time; the result is
+  // read 100 ms of ticks later, when the hand has settled a little.
   const auto settle = static_cast<std::uint64_t>(std::ceil(0.1 * device_.rate_hz));
   materials_.push_back({message.value("id", nlohmann::json()), sequence + settle, i,
                         object.material.stiffness_N_per_m, k, now.applied_force_N.norm(), now.penetration_m});
   object.material = material;
   summary_.objects[i].material = material;
   broadcast.push_back(scene());
-  return reply(message, true, object.name + ": stiffness " + format("%g N/mm", k * 1e-3) + " queued");
+  return reply(message, true, object.name + ": stiffness " + format("%g N/mm", k * 1e-3) + " queued (ramped over " +
+                                  format("%.0f ms)", blend_s_ * 1e3));
 }
 
 void LiveSource::poll(double, std::vector<nlohmann::json>& broadcast) {
   channel_.collect();  // stabilizers a swap replaced are deleted here, not on the servo thread
+  if (ended_.load(std::memory_order_acquire)) {
+    // Changes the servo loop never finished applying are reported as such.
+    auto not_done = [&](const nlohmann::json& id, const char* command) {
+      broadcast.push_back({{"type", "result"}, {"id", id}, {"command", command}, {"ok", false},
+                           {"message", std::string("the run ended before the ") + command + " took effect (" + fault_ + ")"}});
+    };
+    for (const auto& p : swaps_) not_done(p.id, "swap");
+    for (const auto& p : materials_) not_done(p.id, "stiffness");
+    swaps_.clear();
+    materials_.clear();
+    return;
+  }
   const ServoSnapshot snap = channel_.snapshot();
   const double force = snap.tick.applied_force_N.norm();
   for (auto it = swaps_.begin(); it != swaps_.end();) {

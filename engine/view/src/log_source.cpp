@@ -1,7 +1,6 @@
 #include "haptic/view/log_source.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,17 +50,13 @@ LogSource::LogSource(const std::filesystem::path& csv, const Scene* scene, const
     if (col.size() > 4 && col.ends_with(".x_m")) devices.push_back(col.substr(0, col.size() - 4));
   std::string prefix;
   if (!device.empty()) {
-    if (std::find(devices.begin(), devices.end(), device) == devices.end()) {
-      std::string list;
-      for (const auto& d : devices) list += (list.empty() ? "" : ", ") + d;
+    if (std::find(devices.begin(), devices.end(), device) == devices.end())
       throw Error(where + ": no device \"" + device + "\" in the log" +
-                  (devices.empty() ? std::string(" (it has one device; leave --device out)") : " (it has " + list + ")"));
-    }
+                  (devices.empty() ? std::string(" (it has one device; leave --device out)")
+                                   : " (it has " + join(devices) + ")"));
     prefix = device + ".";
   } else if (!find("x_m") && !devices.empty()) {
-    std::string list;
-    for (const auto& d : devices) list += (list.empty() ? "" : ", ") + d;
-    throw Error(where + ": the log has several devices (" + list + "); --device NAME picks one");
+    throw Error(where + ": the log has several devices (" + join(devices) + "); --device NAME picks one");
   }
   auto required = [&](const std::string& name) {
     const auto c = find(name);
@@ -98,9 +93,11 @@ LogSource::LogSource(const std::filesystem::path& csv, const Scene* scene, const
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const char* begin = fields[i].c_str();
       char* end = nullptr;
-      errno = 0;
       const double v = std::strtod(begin, &end);
-      if (end == begin || *end != '\0' || errno == ERANGE)
+      // An underflow to a denormal is a value (a decayed energy), and so is
+      // "inf" as the recorder writes it; a finite number too large is not.
+      const bool overflow = std::isinf(v) && fields[i].find_first_of("iI") == std::string::npos;
+      if (end == begin || *end != '\0' || overflow)
         throw Error(where + ": line " + std::to_string(line_number) + ", column " + std::to_string(i + 1) + " (" +
                     columns_[i] + "): \"" + fields[i].substr(0, 40) + "\" is not a number");
       data_.push_back(v);
@@ -150,7 +147,8 @@ nlohmann::json LogSource::tick() {
     t.proxy_m[i] = c_.proxy[i] ? value(r, c_.proxy[i]) : t.device.position_m[i];
   }
   t.penetration_m = value(r, c_.penetration);
-  t.contact_count = static_cast<std::size_t>(std::max(0.0, value(r, c_.contacts)));
+  const double contacts = value(r, c_.contacts);  // NaN and nonsense count as none
+  t.contact_count = contacts >= 1.0 && contacts < 1e6 ? static_cast<std::size_t>(contacts) : 0;
   const Eigen::Vector3d gap = t.proxy_m - t.device.position_m;
   if (t.contact_count > 0 && gap.norm() > 0) {
     Contact& c = snap.contacts[0];
@@ -214,8 +212,7 @@ void LogSource::poll(double elapsed_s, std::vector<nlohmann::json>&) {
 }
 
 std::filesystem::path LogSource::mesh_file(std::size_t index) const {
-  if (index >= summary_.objects.size() || summary_.objects[index].shape != ShapeType::mesh) return {};
-  return summary_.objects[index].mesh_file;
+  return view::mesh_file(summary_.objects, index);
 }
 
 }  // namespace haptic::view

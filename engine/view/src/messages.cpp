@@ -116,4 +116,15 @@ nlohmann::json reply(const nlohmann::json& command, bool ok, std::string message
   };
 }
 
+std::filesystem::path mesh_file(const std::vector<SceneObject>& objects, std::size_t index) {
+  if (index >= objects.size() || objects[index].shape != ShapeType::mesh) return {};
+  return objects[index].mesh_file;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
 }  // namespace haptic::view

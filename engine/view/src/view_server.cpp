@@ -34,6 +34,25 @@ using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxRequestBytes = 64 * 1024;   // a page never sends more
 constexpr std::size_t kMaxQueuedMessages = 256;       // replies and results a page has not read
+constexpr std::size_t kMaxPages = 32;                 // WebSockets open at once
+
+// "127.0.0.1:8080", "[::1]:8080", "localhost:8080": an address, never a name
+// a DNS server chose (see DNS rebinding).
+bool host_allowed(std::string_view host) {
+  if (host.empty()) return true;  // HTTP/1.0 clients, curl without a Host
+  std::string name(host);
+  if (name.front() == '[') {
+    const auto close = name.find(']');
+    if (close == std::string::npos) return false;
+    name = name.substr(1, close - 1);
+  } else if (const auto colon = name.rfind(':'); colon != std::string::npos) {
+    name.resize(colon);
+  }
+  if (name == "localhost") return true;
+  boost::system::error_code ec;
+  asio::ip::make_address(name, ec);
+  return !ec;
+}
 
 // Strings from plugins or files may hold invalid UTF-8: replace, never throw.
 std::string text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
@@ -76,6 +95,7 @@ struct ViewServer::Impl {
   asio::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   asio::steady_timer timer{ioc};
+  asio::steady_timer accept_retry{ioc};
   std::thread thread;
   std::uint16_t bound_port = 0;
   std::atomic<std::size_t> slow_pages_dropped{0};
@@ -140,6 +160,8 @@ struct ViewServer::Impl {
             answer = server.source.command(message, broadcast);
           } catch (const std::exception& e) {
             answer = reply(message, false, e.what());
+          } catch (...) {
+            answer = reply(message, false, "the command failed with an exception that is not a std::exception");
           }
       }
       send(text(answer));
@@ -230,10 +252,29 @@ struct ViewServer::Impl {
     }
 
     void on_request(http::request<http::string_body> request) {
+      // DNS rebinding: a page of another site that resolves its own name to
+      // this address sends its name as Host. Only addresses and localhost pass.
+      const std::string host(request[http::field::host]);
+      if (!host_allowed(host))
+        return answer(request, http::status::forbidden, "application/json",
+                      text({{"error", "Host \"" + host.substr(0, 80) +
+                                          "\" refused: reach the view by its IP address or localhost"}}),
+                      false);
       if (websocket::is_upgrade(request)) {
         if (request.target() != "/ws")
           return answer(request, http::status::not_found, "application/json",
                         text({{"error", "the WebSocket is at /ws"}}), false);
+        // Browsers let any site open a WebSocket to 127.0.0.1: only the
+        // view's own page (or a client that is not a browser) may command.
+        const auto origin = request.find(http::field::origin);
+        if (origin != request.end() && origin->value() != "http://" + host)
+          return answer(request, http::status::forbidden, "application/json",
+                        text({{"error", "WebSocket from another origin (" +
+                                            std::string(origin->value()).substr(0, 80) + ") refused"}}),
+                        false);
+        if (server.open_pages() >= kMaxPages)
+          return answer(request, http::status::service_unavailable, "application/json",
+                        text({{"error", "too many pages are open (" + std::to_string(kMaxPages) + ")"}}), false);
         stream.expires_never();
         std::make_shared<WsSession>(server, stream.release_socket())->run(std::move(request));
         return;
@@ -260,6 +301,9 @@ struct ViewServer::Impl {
         }
       } catch (const std::exception& e) {
         return answer(request, http::status::internal_server_error, "application/json", text({{"error", e.what()}}));
+      } catch (...) {
+        return answer(request, http::status::internal_server_error, "application/json",
+                      text({{"error", "an exception that is not a std::exception"}}));
       }
       const std::string relative = target == "/" ? "index.html" : target.rfind("/static/", 0) == 0 ? target.substr(8) : "";
       if (safe_relative_path(relative) && read_file(server.options.assets / relative, body))
@@ -293,9 +337,22 @@ struct ViewServer::Impl {
   void accept() {
     acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
       if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(*this, std::move(socket))->read();
+      if (ec) {
+        // Out of file descriptors, say: wait instead of spinning beside the servo thread.
+        accept_retry.expires_after(std::chrono::milliseconds(100));
+        accept_retry.async_wait([this](beast::error_code e) {
+          if (!e) accept();
+        });
+        return;
+      }
+      std::make_shared<HttpSession>(*this, std::move(socket))->read();
       accept();
     });
+  }
+
+  std::size_t open_pages() {
+    std::erase_if(sessions, [](const std::weak_ptr<WsSession>& w) { return w.expired(); });
+    return sessions.size();
   }
 
   // At the display rate: the source's news to every page, then the latest tick.
@@ -307,8 +364,8 @@ struct ViewServer::Impl {
     try {
       source.poll(elapsed, news);
       for (const auto& m : news) broadcast(text(m));
+      if (open_pages() == 0) return;
       const std::string tick = text(source.tick());
-      std::erase_if(sessions, [](const std::weak_ptr<WsSession>& w) { return w.expired(); });
       for (auto& weak : sessions)
         if (auto s = weak.lock()) {
           if (s->stuck(now)) {
@@ -322,6 +379,8 @@ struct ViewServer::Impl {
         }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "haptic: view: %s\n", e.what());
+    } catch (...) {
+      std::fprintf(stderr, "haptic: view: a frame failed with an exception that is not a std::exception\n");
     }
   }
 
@@ -343,6 +402,7 @@ struct ViewServer::Impl {
     beast::error_code ignored;
     acceptor.close(ignored);
     timer.cancel();
+    accept_retry.cancel();
     for (auto& weak : sessions)
       if (auto s = weak.lock()) s->close();
     sessions.clear();
@@ -386,14 +446,14 @@ std::filesystem::path default_assets_dir() {
 
 ViewServer::ViewServer(ViewSource& source, const ViewAddress& address, ViewOptions options)
     : impl_(std::make_unique<Impl>(source, std::move(options))) {
-  if (impl_->options.assets.empty()) impl_->options.assets = default_assets_dir();
-  if (!(impl_->options.display_rate_hz > 0 && impl_->options.display_rate_hz <= 1000))
-    throw Error("view: the display rate must be between 0 and 1000 Hz");
   impl_->address = address;
   const std::string where = address.host + ":" + std::to_string(address.port);
   beast::error_code ec;
   const auto ip = asio::ip::make_address(address.host == "localhost" ? "127.0.0.1" : address.host, ec);
   if (ec) throw Error("view: \"" + address.host + "\" is not an IP address (give 127.0.0.1, 0.0.0.0 or ::1)");
+  if (impl_->options.assets.empty()) impl_->options.assets = default_assets_dir();
+  if (!(impl_->options.display_rate_hz > 0 && impl_->options.display_rate_hz <= 1000))
+    throw Error("view: the display rate must be between 0 and 1000 Hz");
   const tcp::endpoint endpoint(ip, address.port);
   auto& acceptor = impl_->acceptor;
   acceptor.open(endpoint.protocol(), ec);
@@ -418,6 +478,8 @@ void ViewServer::start() {
         return;
       } catch (const std::exception& e) {
         std::fprintf(stderr, "haptic: view: %s\n", e.what());
+      } catch (...) {
+        std::fprintf(stderr, "haptic: view: an exception that is not a std::exception\n");
       }
     }
   });

@@ -147,3 +147,41 @@ TEST_CASE("a snapshot carries the contacts, the signals and the stabilizer's lab
   channel.publish(engine);
   CHECK_FALSE(channel.snapshot().running);
 }
+
+TEST_CASE("a material change with its old value is ramped over the blend time, never stepped",
+          "[servo][channel][material]") {
+  EngineOptions eo;
+  eo.swap_blend_s = 0.01;  // 10 ticks at 1 kHz
+  Engine engine(std::make_unique<ScriptedDevice>(-0.002, 0.0), std::make_unique<FloorCollision>(500.0),
+                std::make_unique<SpringStabilizer>(), eo);
+  ServoChannel channel;
+  engine.start();
+  auto step = [&] {
+    channel.apply(engine);
+    REQUIRE(engine.tick(1e-3));
+    engine.device().advance(1e-3);
+    return engine.last().applied_force_N.y();
+  };
+  CHECK(step() == Approx(1.0));  // 500 N/m * 2 mm
+  Material before, after;
+  before.stiffness_N_per_m = 500;
+  after.stiffness_N_per_m = 1000;
+  REQUIRE(channel.request_material(0, after, &before));
+  // F = k e with k going 500 -> 1000 N/m in ten equal steps: 1.1, 1.2, ... 2.0 N.
+  for (int i = 1; i <= 10; ++i) CHECK(step() == Approx(1.0 + 0.1 * i));
+  CHECK(step() == Approx(2.0));
+
+  // A new target while a ramp is under way starts from where it has got to.
+  before.stiffness_N_per_m = 1000;
+  after.stiffness_N_per_m = 2000;
+  REQUIRE(channel.request_material(0, after, &before));
+  for (int i = 0; i < 5; ++i) step();  // 5 of 10 ticks: 1500 N/m
+  after.stiffness_N_per_m = 0;
+  REQUIRE(channel.request_material(0, after, &before));  // `before` is stale: the ramp's 1500 N/m wins
+  CHECK(step() == Approx(0.002 * (1500 - 150)));  // 1500 -> 0 N/m, one tenth of the way
+
+  // Without the old value the change is the next tick's.
+  after.stiffness_N_per_m = 800;
+  REQUIRE(channel.request_material(0, after));
+  CHECK(step() == Approx(1.6));
+}

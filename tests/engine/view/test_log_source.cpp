@@ -135,6 +135,12 @@ TEST_CASE("a bad log is refused with its file, line and column", "[view][log]") 
   CHECK_THROWS_WITH(LogSource(temp_file("haptic_view_no_such.csv"), nullptr),
                     Catch::Contains("haptic_view_no_such.csv: cannot read the log"));
 
+  // Values the recorder writes are values: a denormal, inf, nan.
+  write(csv, header + "0,4.9406564584124654e-324,inf,nan,0,0,0\n");
+  LogSource odd(csv, nullptr);
+  CHECK(odd.tick()["position_m"][0].get<double>() == 4.9406564584124654e-324);
+  CHECK(json::parse(odd.tick().dump())["position_m"][1].is_null());  // JSON has no infinity: null on the wire
+
   // A log from elsewhere with only the required columns plays, without objects.
   write(csv, header + "0,0,0.001,0,0,0,0\n0.01,0,-0.001,0,0,0.8,0\n");
   LogSource minimal(csv, nullptr);

@@ -214,12 +214,20 @@ TEST_CASE("commands are applied by the servo loop, and bad ones change nothing",
   CHECK(now["seq"].get<std::uint64_t>() > seq_before);  // the servo loop kept running
   CHECK(json::parse(http_get(run.port(), "/api/scene").body)["objects"][0]["material"]["stiffness_N_per_m"] == 2000.0);
 
-  // Stop: zero force, the run ends, and the page is told why.
+  // Stop: zero force, the run ends, and the page is told why. A stiffness
+  // sent just before it never settles: its result says so.
+  send({{"type", "stiffness"}, {"id", 14}, {"object", 0}, {"stiffness", "1 N/mm"}});
   send({{"type", "stop"}, {"id", 12}});
+  CHECK(page.reply_to(14)["ok"] == true);
   CHECK(page.reply_to(12)["ok"] == true);
   for (int i = 0; i < 200 && !run.ended; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   REQUIRE(run.ended);
   CHECK(run.report.stop_reason == "emergency stop: stop requested (signal or application)");
+  // The frame that sees the end sends the unfinished result, then the tick.
+  const json unfinished = page.result_of(14);
+  REQUIRE(unfinished.is_object());
+  CHECK(unfinished["ok"] == false);
+  CHECK(unfinished["message"].get<std::string>().find("the run ended before the stiffness took effect") != std::string::npos);
   const json last = page.read_until([](const json& m) { return m["type"] == "tick" && m["running"] == false; });
   CHECK(last["fault"] == "emergency stop: stop requested (signal or application)");
   send({{"type", "swap"}, {"id", 13}, {"stabilizer", "none"}});
@@ -258,6 +266,40 @@ TEST_CASE("HTTP serves the page, the scene and the latest tick, and nothing else
     CHECK(std::string(answer, n).rfind("HTTP/1.1 400", 0) == 0);
   }
   CHECK(http_get(run.port(), "/api/latest").status == 200);
+
+  // Only the view's own page may open the WebSocket, and only by an address.
+  auto first_line = [&](const std::string& request) {
+    haptic::test::asio::io_context ioc;
+    haptic::test::tcp::socket raw(ioc);
+    raw.connect({haptic::test::asio::ip::make_address("127.0.0.1"), run.port()});
+    haptic::test::receive_timeout(raw, 5.0);
+    haptic::test::asio::write(raw, haptic::test::asio::buffer(request));
+    char answer[256] = {};
+    boost::system::error_code ec;
+    const std::size_t n = raw.read_some(haptic::test::asio::buffer(answer, sizeof answer - 1), ec);
+    const std::string text(answer, n);
+    return text.substr(0, text.find('\r'));
+  };
+  const std::string port = std::to_string(run.port());
+  const std::string host = "127.0.0.1:" + port;
+  auto upgrade = [&](const std::string& host_header, const std::string& origin) {
+    return "GET /ws HTTP/1.1\r\nHost: " + host_header + "\r\n" + (origin.empty() ? "" : "Origin: " + origin + "\r\n") +
+           "Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+           "Sec-WebSocket-Version: 13\r\n\r\n";
+  };
+  CHECK(first_line(upgrade(host, "http://" + host)) == "HTTP/1.1 101 Switching Protocols");
+  CHECK(first_line(upgrade(host, "")) == "HTTP/1.1 101 Switching Protocols");  // not a browser
+  CHECK(first_line(upgrade(host, "http://evil.example")) == "HTTP/1.1 403 Forbidden");
+  // DNS rebinding: another site's name resolving to this address.
+  CHECK(first_line(upgrade("evil.example:" + port, "http://evil.example:" + port)) == "HTTP/1.1 403 Forbidden");
+  CHECK(first_line("GET /api/latest HTTP/1.1\r\nHost: evil.example\r\n\r\n") == "HTTP/1.1 403 Forbidden");
+  CHECK(first_line("GET /api/latest HTTP/1.1\r\nHost: localhost:" + port + "\r\n\r\n") == "HTTP/1.1 200 OK");
+
+  // A port already taken is refused with the address.
+  haptic::view::ViewOptions options;
+  options.assets = test_assets();
+  CHECK_THROWS_WITH(haptic::view::ViewServer(*run.source, {"127.0.0.1", run.port()}, options),
+                    Catch::StartsWith("view: cannot listen on " + host + ": "));
 
   for (const char* target : {"/nope", "/static/../CMakeLists.txt", "/static/.hidden", "/static/",
                              "/api/mesh/0", "/api/mesh/x", "/api/mesh/99999999999"}) {
