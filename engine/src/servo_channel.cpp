@@ -70,8 +70,7 @@ void pack_display(const Engine& engine, ServoChannel::Packed& p) noexcept {
     v[6] = c.depth_m;
   }
   p.contacts_shown = shown;
-  // const: Engine::stabilizer() is non-const, but reading signals changes nothing.
-  const Stabilizer& stabilizer = const_cast<Engine&>(engine).stabilizer();
+  const Stabilizer& stabilizer = engine.stabilizer();
   p.signal_count = std::min(stabilizer.signal_names().size(), ServoSnapshot::kMaxSignals);
   stabilizer.read_signals(std::span<double>(p.signals, p.signal_count));
   p.blend = engine.blend_fraction();

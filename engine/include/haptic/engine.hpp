@@ -91,6 +91,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
   Device& device() { return *device_; }
   CollisionBackend& collision() { return *collision_; }
   Stabilizer& stabilizer() { return *stabilizer_; }
+  const Stabilizer& stabilizer() const { return *stabilizer_; }
   const SafetyFilter& safety() const { return safety_; }
   SafetyFilter& safety() { return safety_; }
   const EngineOptions& options() const { return options_; }

@@ -135,8 +135,8 @@ void LiveSource::poll(double, std::vector<nlohmann::json>& broadcast) {
   if (ended_.load(std::memory_order_acquire)) {
     // Changes the servo loop never finished applying are reported as such.
     auto not_done = [&](const nlohmann::json& id, const char* command) {
-      broadcast.push_back({{"type", "result"}, {"id", id}, {"command", command}, {"ok", false},
-                           {"message", std::string("the run ended before the ") + command + " took effect (" + fault_ + ")"}});
+      broadcast.push_back(result(id, command, false,
+                                 std::string("the run ended before the ") + command + " took effect (" + fault_ + ")"));
     };
     for (const auto& p : swaps_) not_done(p.id, "swap");
     for (const auto& p : materials_) not_done(p.id, "stiffness");
@@ -146,51 +146,38 @@ void LiveSource::poll(double, std::vector<nlohmann::json>& broadcast) {
   }
   const ServoSnapshot snap = channel_.snapshot();
   const double force = snap.tick.applied_force_N.norm();
-  for (auto it = swaps_.begin(); it != swaps_.end();) {
-    if (snap.swaps >= it->swap && it->taken_at_s < 0) it->taken_at_s = snap.tick.time_s;
+  std::erase_if(swaps_, [&](PendingSwap& p) {
+    if (snap.swaps >= p.swap && p.taken_at_s < 0) p.taken_at_s = snap.tick.time_s;
     // Done once its blend has finished, or a later swap has replaced it.
-    const bool done = snap.swaps > it->swap || (snap.swaps == it->swap && snap.blend >= 1.0);
-    if (!done) {
-      ++it;
-      continue;
-    }
+    if (!(snap.swaps > p.swap || (snap.swaps == p.swap && snap.blend >= 1.0))) return false;
     summary_.stabilizer = snap.stabilizer;
-    broadcast.push_back({
-        {"type", "result"},
-        {"id", it->id},
-        {"command", "swap"},
-        {"ok", true},
-        {"stabilizer", it->stabilizer},
-        {"time_s", it->taken_at_s},
-        {"force_before_N", it->force_before_N},
-        {"force_after_N", force},
-        {"message", it->stabilizer + " took over at " + format("%.3f s after a %.0f ms blend", it->taken_at_s, blend_s_ * 1e3) +
-                        "; |F| " + format("%.3f N -> %.3f N", it->force_before_N, force)},
-    });
-    it = swaps_.erase(it);
-  }
-  for (auto it = materials_.begin(); it != materials_.end();) {
-    if (snap.sequence < it->after_sequence) {
-      ++it;
-      continue;
-    }
-    const std::string& name = scene_.objects[it->object].name;
-    broadcast.push_back({
-        {"type", "result"},
-        {"id", it->id},
-        {"command", "stiffness"},
-        {"ok", true},
-        {"object", it->object},
-        {"time_s", snap.tick.time_s},
-        {"stiffness_N_per_m", it->stiffness_after},
-        {"force_before_N", it->force_before_N},
-        {"force_after_N", force},
-        {"message", name + ": stiffness " + format("%g -> %g N/mm", it->stiffness_before * 1e-3, it->stiffness_after * 1e-3) +
-                        "; e " + format("%.3f -> %.3f mm", it->penetration_before_m * 1e3, snap.tick.penetration_m * 1e3) +
-                        ", |F| " + format("%.3f -> %.3f N", it->force_before_N, force)},
-    });
-    it = materials_.erase(it);
-  }
+    nlohmann::json m = result(p.id, "swap", true,
+                              p.stabilizer + " took over at " +
+                                  format("%.3f s after a %.0f ms blend", p.taken_at_s, blend_s_ * 1e3) + "; |F| " +
+                                  format("%.3f N -> %.3f N", p.force_before_N, force));
+    m["stabilizer"] = p.stabilizer;
+    m["time_s"] = p.taken_at_s;
+    m["force_before_N"] = p.force_before_N;
+    m["force_after_N"] = force;
+    broadcast.push_back(std::move(m));
+    return true;
+  });
+  std::erase_if(materials_, [&](const PendingMaterial& p) {
+    if (snap.sequence < p.after_sequence) return false;
+    nlohmann::json m = result(
+        p.id, "stiffness", true,
+        scene_.objects[p.object].name + ": stiffness " +
+            format("%g -> %g N/mm", p.stiffness_before * 1e-3, p.stiffness_after * 1e-3) + "; e " +
+            format("%.3f -> %.3f mm", p.penetration_before_m * 1e3, snap.tick.penetration_m * 1e3) + ", |F| " +
+            format("%.3f -> %.3f N", p.force_before_N, force));
+    m["object"] = p.object;
+    m["time_s"] = snap.tick.time_s;
+    m["stiffness_N_per_m"] = p.stiffness_after;
+    m["force_before_N"] = p.force_before_N;
+    m["force_after_N"] = force;
+    broadcast.push_back(std::move(m));
+    return true;
+  });
 }
 
 }  // namespace haptic::view

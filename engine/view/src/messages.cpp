@@ -116,6 +116,10 @@ nlohmann::json reply(const nlohmann::json& command, bool ok, std::string message
   };
 }
 
+nlohmann::json result(const nlohmann::json& id, const char* command, bool ok, std::string message) {
+  return {{"type", "result"}, {"id", id}, {"command", command}, {"ok", ok}, {"message", std::move(message)}};
+}
+
 std::filesystem::path mesh_file(const std::vector<SceneObject>& objects, std::size_t index) {
   if (index >= objects.size() || objects[index].shape != ShapeType::mesh) return {};
   return objects[index].mesh_file;

@@ -36,6 +36,10 @@ nlohmann::json tick_message(const ServoSnapshot& snapshot, const std::vector<std
 // A reply to a command: {"type": "reply", "id", "command", "ok", "message"}.
 nlohmann::json reply(const nlohmann::json& command, bool ok, std::string message);
 
+// A change's outcome: {"type": "result", "id", "command", "ok", "message"};
+// the caller adds the figures.
+nlohmann::json result(const nlohmann::json& id, const char* command, bool ok, std::string message);
+
 // The file of a mesh object (empty when `index` is not a mesh object).
 std::filesystem::path mesh_file(const std::vector<SceneObject>& objects, std::size_t index);
 
