@@ -1,18 +1,29 @@
+# The core: core/ (the tick: engine, rig, safety, friction, channel,
+# recorder), drive/ (the simulator: the one loop over a rig), plugins/ (the
+# registry), schema/ (key tables, units, messages) and scene/ (scene files
+# to a Scene, and a Scene to a rig).
 add_library(haptic_engine SHARED
-  src/errors.cpp
-  src/units.cpp
-  src/config.cpp
-  src/device_profile.cpp
-  src/interfaces.cpp
-  src/scene_loader.cpp
-  src/registry.cpp
-  src/safety.cpp
-  src/recorder.cpp
-  src/engine.cpp
-  src/rig.cpp
-  src/surface_friction.cpp
-  src/servo_loop.cpp
-  src/servo_channel.cpp
+  src/core/errors.cpp
+  src/core/interfaces.cpp
+  src/core/safety.cpp
+  src/core/recorder.cpp
+  src/core/engine.cpp
+  src/core/rig.cpp
+  src/core/surface_friction.cpp
+  src/core/servo_channel.cpp
+  src/drive/realtime_clock.cpp
+  src/drive/simulator.cpp
+  src/plugins/registry.cpp
+  src/plugins/device_profile.cpp
+  src/schema/hints.cpp
+  src/schema/units.cpp
+  src/schema/config.cpp
+  src/scene/document.cpp
+  src/scene/profiles.cpp
+  src/scene/overrides.cpp
+  src/scene/objects.cpp
+  src/scene/scene_loader.cpp
+  src/scene/scene_builder.cpp
 )
 add_library(haptic::engine ALIAS haptic_engine)
 set_target_properties(haptic_engine PROPERTIES OUTPUT_NAME haptic_engine EXPORT_NAME engine

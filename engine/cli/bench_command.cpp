@@ -11,13 +11,12 @@
 #include <thread>
 
 #include "command.hpp"
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/claims.hpp"
-#include "haptic/bench/operator_population.hpp"
-#include "haptic/bench/plots.hpp"
-#include "haptic/bench/report.hpp"
-#include "haptic/bench/run_matrix.hpp"
-#include "haptic/bench/verdict_validation.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/verdicts/claims.hpp"
+#include "haptic/bench/report/plots.hpp"
+#include "haptic/bench/report/report.hpp"
+#include "haptic/bench/runner/run_matrix.hpp"
+#include "haptic/bench/verdicts/verdict_validation.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::cli {
@@ -108,20 +107,16 @@ void setup(CLI::App& app) {
     PluginRegistry& reg = registry(so);
     const auto start = std::chrono::steady_clock::now();
 
-    std::vector<bench::BenchScene> scenes;
-    std::vector<bench::SceneMatrix> matrix;
     bench::MatrixRequest request;
     if (!o->stabilizers.empty()) request.stabilizers = split_list(o->stabilizers);
     if (!o->stiffness.empty()) request.stiffness = bench::parse_stiffness_list(o->stiffness);
     request.seeds = o->seeds;
     request.operators = o->operators;
     request.overrides = o->overrides;
-    for (const auto& file : o->scenes)
-      for (auto& b : bench::per_device(bench::load_bench_scene(file, o->overrides))) {
-        matrix.push_back(bench::scene_matrix(b, file, request, reg));
-        scenes.push_back(std::move(b));
-      }
-    const auto all = bench::expand(matrix);
+    bench::BenchPlan plan = bench::plan_bench(o->scenes, request, reg);
+    const auto& scenes = plan.scenes;
+    const auto& matrix = plan.matrix;
+    const auto& all = plan.runs;
     std::optional<bench::Shard> shard;
     auto runs = all;
     if (!o->shard.empty()) {

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
 #include "haptic/registry.hpp"
 #include "haptic/scene.hpp"
 

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "haptic/bench/operator_population.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::cli {
@@ -28,7 +27,7 @@ void add_scene_options(CLI::App& command, SceneOptions& options) {
 }
 
 Scene load(const SceneOptions& options) {
-  return bench::with_operator_sample(load_scene(options.scene, options.overrides), options.operator_sample);
+  return with_operator_sample(load_scene(options.scene, options.overrides), options.operator_sample);
 }
 
 PluginRegistry& registry(const SceneOptions& options) {

@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "command.hpp"
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/stability_map.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/runner/stability_map.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::cli {
@@ -47,7 +47,7 @@ void setup(CLI::App& app) {
     } else if (b.bench.contains("stabilizers")) {
       m.stabilizers = b.bench["stabilizers"].get<std::vector<std::string>>();
     } else {
-      m.stabilizers = {b.scene.stabilizer.plugin};
+      m.stabilizers = {b.scene.devices[0].stabilizer.plugin};
     }
     for (const auto& s : m.stabilizers) reg.get(PluginKind::stabilizer, bench::plugin_of(s, m.settings));
     m.overrides = o->scene.overrides;

@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "haptic/bench/collision_cost.hpp"
-#include "haptic/bench/simulation_speed.hpp"
-#include "haptic/bench/table.hpp"
-#include "haptic/bench/tick_cost.hpp"
-#include "haptic/engine.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/bench/perf/collision_cost.hpp"
+#include "haptic/bench/perf/simulation_speed.hpp"
+#include "haptic/bench/report/table.hpp"
+#include "haptic/bench/perf/tick_cost.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/simulator.hpp"
 
 namespace haptic::cli {
 namespace {
@@ -28,6 +28,7 @@ struct Options {
   bool collision = false;
   std::size_t collision_ticks = 50000;
   std::string work_dir = "build/perf";
+  std::string collision_cases = "scenes/perf/collision_cost.json";
   double servo_duration_s = 10.0;
   std::string json;
 };
@@ -61,12 +62,12 @@ nlohmann::json servo_figures(const Options& o, PluginRegistry& registry) {
     const std::string override_rate = "device.rate=" + std::to_string(rate);
     const std::vector<std::string> overrides{override_rate};
     const Scene scene = load_scene(o.scenes.front(), overrides);
-    auto engine = Engine::from_scene(scene, registry);
+    Simulator sim(build_rig(scene, registry));
     RunOptions run_options;
     run_options.duration_s = o.servo_duration_s;
     run_options.realtime = true;
     run_options.max_consecutive_overruns = 1u << 30;  // measure, do not stop
-    const RunReport r = run(*engine, run_options);
+    const RunReport r = sim.run(run_options);
     table.add_row({bench::fixed(rate, 0), std::to_string(r.ticks), bench::fixed(r.period.p50_us, 1),
                    bench::fixed(r.period.p99_us, 1), bench::fixed(r.period.p99_9_us, 1),
                    bench::fixed(r.period.max_us, 1), std::to_string(r.period.overruns)});
@@ -84,7 +85,8 @@ nlohmann::json servo_figures(const Options& o, PluginRegistry& registry) {
 
 nlohmann::json collision_figures(const Options& o, PluginRegistry& registry) {
   std::filesystem::create_directories(o.work_dir);
-  const auto cases = bench::standard_collision_cases(o.work_dir, o.collision_ticks);
+  const auto cases = bench::standard_collision_cases(
+      o.work_dir, o.collision_ticks, read_json_document(o.collision_cases, "collision cases"), o.collision_cases);
   const auto report = bench::measure_collision_cost(cases, registry);
   std::printf("Collision + proxy cost per tick (meshes written to %s)\n%s\n", o.work_dir.c_str(),
               bench::format_collision_cost(report).c_str());
@@ -99,6 +101,9 @@ void setup(CLI::App& app) {
   cmd->add_option("--servo-duration", o->servo_duration_s, "Seconds per rate for --servo (default 10)");
   cmd->add_flag("--collision", o->collision, "Measure the collision + proxy cost per tick instead");
   cmd->add_option("--collision-ticks", o->collision_ticks, "Timed ticks per collision case (default 50000)");
+  cmd->add_option("--collision-cases", o->collision_cases,
+                  "The backends --collision measures (default scenes/perf/collision_cost.json)")
+      ->type_name("FILE");
   cmd->add_option("--work-dir", o->work_dir, "Where --collision writes its generated meshes (default build/perf)");
   cmd->add_option("--json", o->json, "Write the figures to this JSON file")->type_name("FILE");
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");

@@ -11,12 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "haptic/bench/stabilizer_swap.hpp"
-#include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
-#include "haptic/recorder.hpp"
-#include "haptic/rig.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/simulation.hpp"
+#include "haptic/simulator.hpp"
 #include "haptic/view/live_source.hpp"
 #include "haptic/view/view_server.hpp"
 
@@ -30,27 +28,13 @@ constexpr double kUntilStopped_s = 1e7;
 
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-// --stabilizer NAME replaces the scene's stabilizer; keys the new plugin does
-// not know are dropped (and named), the rest are kept.
-// With several devices, every device's stabilizer is replaced.
-void replace_stabilizer(Scene& scene, const std::string& name, PluginRegistry& registry) {
-  if (name.empty()) return;
-  auto note = [&](const std::vector<std::string>& dropped) {
-    std::string keys;
-    for (const auto& k : dropped) keys += (keys.empty() ? "" : ", ") + k;
-    if (!keys.empty())
-      std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n", name.c_str(), keys.c_str());
-  };
-  if (scene.devices.empty()) {
-    note(bench::replace_stabilizer(scene, name, registry));
-    return;
-  }
-  for (std::size_t i = 0; i < scene.devices.size(); ++i) {
-    Scene one = scene.for_device(i);
-    note(bench::replace_stabilizer(one, name, registry));
-    scene.devices[i].stabilizer = one.stabilizer;
-  }
-  scene.stabilizer = scene.devices.front().stabilizer;
+// --stabilizer NAME replaces every device's stabilizer; keys the new
+// plugin does not know are dropped (and named), the rest are kept.
+void use_stabilizer(Scene& scene, const std::string& name, PluginRegistry& registry) {
+  std::string keys;
+  for (const auto& k : replace_stabilizer(scene, name, registry)) keys += (keys.empty() ? "" : ", ") + k;
+  if (!keys.empty())
+    std::fprintf(stderr, "haptic: note: stabilizer \"%s\" has no key(s) %s; dropped\n", name.c_str(), keys.c_str());
 }
 
 void setup(CLI::App& app) {
@@ -78,11 +62,12 @@ void setup(CLI::App& app) {
   cmd->callback([o] {
     Scene scene = load(o->scene);
     PluginRegistry& reg = registry(o->scene);
-    replace_stabilizer(scene, o->stabilizer, reg);
-    auto rig = Rig::from_scene(scene, reg);
-    for (std::size_t i = 0; i < rig->size(); ++i)
-      if (o->fast && !rig->engine(i).device().is_simulated())
-        throw Error("--fast needs simulated devices; \"" + scene.for_device(i).device.plugin +
+    use_stabilizer(scene, o->stabilizer, reg);
+    Simulator sim(build_rig(scene, reg));
+    Rig& rig = sim.rig();
+    for (std::size_t i = 0; i < rig.size(); ++i)
+      if (o->fast && !rig.engine(i).device().simulation())
+        throw Error("--fast needs simulated devices; \"" + scene.devices[i].device.plugin +
                     "\" is real hardware and runs in real time");
 
     RunOptions run_options;
@@ -92,10 +77,10 @@ void setup(CLI::App& app) {
     const bool view = !o->view.empty();
     if (view) {
       if (o->fast) throw Error("--view runs in real time (a --fast run is over before a page loads); leave out --fast");
-      if (rig->size() > 1)
-        throw Error("--view shows one device; \"" + scene.file.string() + "\" has " + std::to_string(rig->size()));
+      if (rig.size() > 1)
+        throw Error("--view shows one device; \"" + scene.file.string() + "\" has " + std::to_string(rig.size()));
       // A simulated hand's script plays again and again until the page's Stop.
-      if (rig->engine(0).device().is_simulated()) {
+      if (rig.engine(0).device().simulation()) {
         if (!o->record.empty())
           throw Error("--record with --view: a viewed simulated scene repeats, and its log's time would start "
                       "over at each repetition; record without --view, then play the log with haptic view");
@@ -108,20 +93,14 @@ void setup(CLI::App& app) {
       }
     }
     run_options.stop_requested = &g_stop;
-    const double rate = rig->engine(0).device().info().rate_hz;
-    std::unique_ptr<Recorder> recorder;
-    if (!o->record.empty()) {
-      recorder = std::make_unique<Recorder>(
-          rig->record_columns(), static_cast<std::size_t>(std::ceil(run_options.duration_s * rate)) + 1);
-      run_options.recorder = recorder.get();
-    }
-    ServoChannel channel;
+    const double rate = rig.engine(0).device().info().rate_hz;
+    if (!o->record.empty()) sim.record(static_cast<std::size_t>(std::ceil(run_options.duration_s * rate)) + 1);
     std::unique_ptr<view::LiveSource> source;
     std::unique_ptr<view::ViewServer> server;
     if (view) {
-      run_options.channel = &channel;
-      rig->start();  // first: an opened device may report another rate, force limit or workspace
-      source = std::make_unique<view::LiveSource>(scene, reg, channel, rig->engine(0));
+      ServoChannel& channel = sim.channel();
+      sim.start();  // first: an opened device may report another rate, force limit or workspace
+      source = std::make_unique<view::LiveSource>(scene, reg, channel, rig.engine(0));
       server = std::make_unique<view::ViewServer>(*source, view::parse_view_address(o->view, "--view"));
       server->start();
       std::printf("haptic: view at %s (Ctrl-C or the page's Stop ends the run)\n", server->url().c_str());
@@ -129,7 +108,7 @@ void setup(CLI::App& app) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const RunReport report = run(*rig, run_options);
+    const RunReport report = sim.run(run_options);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (server) {
@@ -141,9 +120,9 @@ void setup(CLI::App& app) {
     std::printf("%s: %zu ticks, %.3f s simulated in %.3f s (%.0fx real time)\n", scene.name.c_str(),
                 report.ticks, report.simulated_s, report.wall_s,
                 report.wall_s > 0 ? report.simulated_s / report.wall_s : 0.0);
-    for (std::size_t i = 0; i < rig->size(); ++i) {
-      const TickRecord& last = rig->engine(i).last();
-      const std::string who = rig->size() == 1 ? "" : " of " + rig->name(i);
+    for (std::size_t i = 0; i < rig.size(); ++i) {
+      const TickRecord& last = rig.engine(i).last();
+      const std::string who = rig.size() == 1 ? "" : " of " + rig.name(i);
       std::printf("  last tick%s: position (%.3f, %.3f, %.3f) mm, force (%.3f, %.3f, %.3f) N, %zu contact(s)\n",
                   who.c_str(), last.device.position_m.x() * 1e3, last.device.position_m.y() * 1e3,
                   last.device.position_m.z() * 1e3, last.applied_force_N.x(), last.applied_force_N.y(),
@@ -153,7 +132,7 @@ void setup(CLI::App& app) {
       std::printf("  period error: p50 %.1f us, p99 %.1f us, p99.9 %.1f us, max %.1f us; %zu overrun(s)\n",
                   report.period.p50_us, report.period.p99_us, report.period.p99_9_us,
                   report.period.max_us, report.period.overruns);
-    if (recorder) {
+    if (const Recorder* recorder = sim.recorder()) {
       recorder->write_csv(o->record);
       std::printf("  log: %s (%zu rows, %zu columns)\n", o->record.c_str(), recorder->rows(),
                   recorder->columns().size());
@@ -172,14 +151,14 @@ void setup(CLI::App& app) {
           {"skipped_periods", report.period.skipped_periods},
           {"stop_reason", report.stop_reason},
       };
-      if (rig->size() > 1) {
+      if (rig.size() > 1) {
         out["devices"] = nlohmann::json::array();
-        for (std::size_t i = 0; i < rig->size(); ++i) out["devices"].push_back(rig->name(i));
+        for (std::size_t i = 0; i < rig.size(); ++i) out["devices"].push_back(rig.name(i));
       }
       std::ofstream(o->json) << out.dump(2) << "\n";
     }
     // The page's Stop is how a viewed run ends: not a fault (unless a fault came first).
-    if (view && report.stopped_on_request && channel.stop_requested() && !g_stop.load()) {
+    if (view && report.stopped_on_request && sim.channel().stop_requested() && !g_stop.load()) {
       std::printf("  stopped from the page, with zero force\n");
       return;
     }

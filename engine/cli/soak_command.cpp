@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "haptic/bench/progress_bar.hpp"
-#include "haptic/bench/soak.hpp"
-#include "haptic/bench/table.hpp"
+#include "haptic/bench/report/progress_bar.hpp"
+#include "haptic/bench/perf/soak.hpp"
+#include "haptic/bench/report/table.hpp"
 #include "haptic/support/allocation_counter.hpp"
 
 namespace haptic::cli {

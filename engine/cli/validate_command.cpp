@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "command.hpp"
-#include "haptic/engine.hpp"
-#include "haptic/rig.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/simulation.hpp"
 
 namespace haptic::cli {
 namespace {
@@ -16,12 +16,12 @@ void setup(CLI::App& app) {
   add_scene_options(*cmd, *options);
   cmd->callback([options] {
     const Scene scene = load(*options);
-    auto rig = Rig::from_scene(scene, registry(*options));
+    auto rig = build_rig(scene, registry(*options));
     std::printf("%s: ok\n", options->scene.c_str());
     std::printf("  name        %s\n", scene.name.c_str());
     std::printf("  duration    %g s\n", scene.duration_s);
     for (std::size_t i = 0; i < rig->size(); ++i) {
-      const Scene one = scene.for_device(i);
+      const SceneDevice& one = scene.devices[i];
       const DeviceInfo& d = rig->engine(i).device().info();
       if (rig->size() > 1) std::printf("  device %s:\n", rig->name(i).c_str());
       std::printf("  device      %s (%s): %d DoF, %g Hz, encoder %g mm, max %g N, continuous %g N",
@@ -31,8 +31,8 @@ void setup(CLI::App& app) {
         std::printf(", b_m %g N*s/m (k_p = 2 b_m/T = %g N/mm)", d.damping_N_s_per_m,
                     2.0 * d.damping_N_s_per_m * d.rate_hz / 1000.0);
       std::printf("\n  stabilizer  %s\n", one.stabilizer.plugin.c_str());
-      if (one.operator_spec.is_object() && one.operator_spec.contains("type"))
-        std::printf("  operator    %s\n", one.operator_spec["type"].dump().c_str());
+      if (const Simulation* sim = rig->engine(i).device().simulation(); sim && !sim->operator_description().type.empty())
+        std::printf("  operator    \"%s\"\n", sim->operator_description().type.c_str());
     }
     std::printf("  collision   %s\n", scene.collision.plugin.c_str());
     std::printf("  objects     %zu\n", scene.objects.size());
@@ -41,11 +41,10 @@ void setup(CLI::App& app) {
                   shape_name(o.shape), o.material.stiffness_N_per_m / 1000.0,
                   o.material.damping_N_s_per_m);
     // A population sample is printed whole: a plain hand section to paste into a scene.
-    if (options->operator_sample > 0) {
-      nlohmann::json hand = scene.operator_spec;
-      hand.erase("_population");
-      std::printf("  operator sample %d:\n%s\n", options->operator_sample, hand.dump(2).c_str());
-    }
+    if (options->operator_sample > 0)
+      if (const Simulation* sim = rig->engine(0).device().simulation())
+        std::printf("  operator sample %d:\n%s\n", options->operator_sample,
+                    sim->operator_description().section.dump(2).c_str());
   });
 }
 

@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "command.hpp"
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/operator_population.hpp"
-#include "haptic/bench/zwidth.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/bench/runner/zwidth.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 
@@ -65,14 +65,14 @@ void setup(CLI::App& app) {
     z.settings = b.bench.value("settings", nlohmann::json::object());
     if (!o->stabilizers.empty()) z.stabilizers = split_list(o->stabilizers);
     else if (b.bench.contains("stabilizers")) z.stabilizers = b.bench["stabilizers"].get<std::vector<std::string>>();
-    else z.stabilizers = {b.scene.stabilizer.plugin};
+    else z.stabilizers = {b.scene.devices[0].stabilizer.plugin};
     for (const auto& s : z.stabilizers) reg.get(PluginKind::stabilizer, bench::plugin_of(s, z.settings));
     z.devices = split_list(o->devices);
     z.damping.clear();
     for (const auto& d : split_list(o->damping)) z.damping.push_back(quantity(d, "N*s/m", "--damping"));
     // The population needs a hand; say so before any search starts.
     try {
-      bench::sample_operator(b.scene.operator_spec, 0.0, b.scene.seed, 1);
+      build_engine(with_operator_sample(b.scene, 1), reg);
     } catch (const Error& e) {
       throw Error(o->scene.scene + ": zwidth: " + e.what());
     }

@@ -6,7 +6,7 @@ file(GLOB HAPTIC_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(haptic_view STATIC ${HAPTIC_VIEW_SOURCES})
 add_library(haptic::view ALIAS haptic_view)
 target_include_directories(haptic_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haptic_view PUBLIC haptic::engine haptic::bench PRIVATE pthread)
+target_link_libraries(haptic_view PUBLIC haptic::engine PRIVATE pthread)
 
 set(HAPTIC_VIEW_ASSETS_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/haptic/view" CACHE INTERNAL "")
 target_compile_definitions(haptic_view PRIVATE HAPTIC_VIEW_BUILD_ASSETS="${HAPTIC_VIEW_ASSETS_DIR}")

@@ -11,10 +11,9 @@
 #include <pybind11/stl.h>
 
 #include "common.hpp"
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/operator_population.hpp"
-#include "haptic/bench/report.hpp"
-#include "haptic/bench/run_matrix.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/report/report.hpp"
+#include "haptic/bench/runner/run_matrix.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::python {
@@ -30,8 +29,6 @@ py::object bench(const std::vector<std::string>& files, const std::optional<std:
   PluginRegistry reg(registry().search_path());
   add_python_stabilizers(reg);
 
-  std::vector<bench::BenchScene> scenes;
-  std::vector<bench::SceneMatrix> matrix;
   bench::MatrixRequest request;
   if (stabilizers) request.stabilizers = *stabilizers;
   if (py::isinstance<py::str>(stiffness)) {
@@ -44,12 +41,10 @@ py::object bench(const std::vector<std::string>& files, const std::optional<std:
   request.seeds = seeds;
   request.operators = operators;
   request.overrides = overrides;
-  for (const auto& file : files)
-    for (auto& b : bench::per_device(bench::load_bench_scene(file, overrides))) {
-      matrix.push_back(bench::scene_matrix(b, file, request, reg));
-      scenes.push_back(std::move(b));
-    }
-  const auto all = bench::expand(matrix);
+  const bench::BenchPlan plan = bench::plan_bench(files, request, reg);
+  const auto& scenes = plan.scenes;
+  const auto& matrix = plan.matrix;
+  const auto& all = plan.runs;
   // C++ runs in parallel, Python runs on this thread; records go back in run order.
   std::vector<bench::RunSpec> native, python;
   for (const auto& run : all)

@@ -12,13 +12,10 @@
 #include <pybind11/stl.h>
 
 #include "common.hpp"
-#include "haptic/bench/stabilizer_swap.hpp"
-#include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
-#include "haptic/recorder.hpp"
-#include "haptic/rig.hpp"
-#include "haptic/servo_channel.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/simulation.hpp"
+#include "haptic/simulator.hpp"
 
 namespace haptic::python {
 namespace {
@@ -33,21 +30,10 @@ class PyEngine {
     auto e = std::make_unique<PyEngine>();
     e->scene_ = scene;
     PluginRegistry& reg = registry();
-    for (const auto& dir : scene.plugin_paths) reg.add_search_dir(dir);
-    if (stabilizer) {
-      // As `haptic run --stabilizer`: keys the new plugin does not know are dropped.
-      if (e->scene_.devices.empty()) {
-        bench::replace_stabilizer(e->scene_, *stabilizer, reg);
-      } else {
-        for (std::size_t i = 0; i < e->scene_.devices.size(); ++i) {
-          Scene one = e->scene_.for_device(i);
-          bench::replace_stabilizer(one, *stabilizer, reg);
-          e->scene_.devices[i].stabilizer = one.stabilizer;
-        }
-        e->scene_.stabilizer = e->scene_.devices.front().stabilizer;
-      }
-    }
-    e->rig_ = Rig::from_scene(e->scene_, reg);
+    // As `haptic run --stabilizer`: keys the new plugin does not know are dropped.
+    if (stabilizer) replace_stabilizer(e->scene_, *stabilizer, reg);
+    e->sim_ = std::make_unique<Simulator>(build_rig(e->scene_, reg));
+    if (e->sim_->rig().size() == 1) e->sim_->channel();  // swaps and materials from Python threads
     for (const auto& o : e->scene_.objects) e->materials_.push_back(o.material);
     return e;
   }
@@ -55,7 +41,7 @@ class PyEngine {
   ~PyEngine() {
     // Stabilizers retired by swaps, and the engine itself, may hold Python
     // objects: both go with the GIL held here (PyStabilizer takes it anyway).
-    channel_.collect();
+    sim_->finish();
   }
 
   py::object run(std::optional<double> duration, bool fast, bool record) {
@@ -67,10 +53,11 @@ class PyEngine {
     if (finished_) throw Error("this engine has already run and stopped; build a new one with Engine.from_scene");
     const double duration_s = duration ? *duration : scene_.duration_s;
     if (!(duration_s > 0)) throw py::value_error("run: duration must be positive (s)");
-    for (std::size_t i = 0; i < rig_->size(); ++i) {
-      Engine& e = rig_->engine(i);
-      if (fast && !e.device().is_simulated())
-        throw Error("run(fast=True) needs simulated devices; \"" + scene_.for_device(i).device.plugin +
+    Rig& rig = sim_->rig();
+    for (std::size_t i = 0; i < rig.size(); ++i) {
+      Engine& e = rig.engine(i);
+      if (fast && !e.device().simulation())
+        throw Error("run(fast=True) needs simulated devices; \"" + scene_.devices[i].device.plugin +
                     "\" is real hardware and runs in real time (fast=False)");
       if (!fast && is_python_stabilizer(e.stabilizer())) throw Error(kRealtimeRefusal);
     }
@@ -78,18 +65,8 @@ class PyEngine {
     options.duration_s = duration_s;
     options.realtime = !fast;
     options.stop_requested = &stop_;
-    if (rig_->size() == 1) options.channel = &channel_;
-    const double rate = rig_->engine(0).device().info().rate_hz;
-    std::unique_ptr<Recorder> recorder;
-    if (record) {
-      recorder = std::make_unique<Recorder>(rig_->record_columns(),
-                                            static_cast<std::size_t>(std::ceil(duration_s * rate)) + 1);
-      options.recorder = recorder.get();
-    }
-    if (pending_advance_s_ > 0) {  // ticked by hand before: finish that tick's period
-      rig_->engine(0).device().advance(pending_advance_s_);
-      pending_advance_s_ = 0;
-    }
+    const double rate = rig.engine(0).device().info().rate_hz;
+    if (record) sim_->record(static_cast<std::size_t>(std::ceil(duration_s * rate)) + 1);
     realtime_ = !fast;
     RunReport report;
     {
@@ -97,7 +74,7 @@ class PyEngine {
       // stabilizers through the channel), Python stabilizers take it per call.
       py::gil_scoped_release no_gil;
       try {
-        report = haptic::run(*rig_, options);
+        report = sim_->run(options);
       } catch (...) {
         realtime_ = false;
         throw;
@@ -117,8 +94,8 @@ class PyEngine {
                                           py::arg("p99_9") = report.period.p99_9_us,
                                           py::arg("max") = report.period.max_us);
     report_["overruns"] = report.period.overruns;
-    if (!recorder) return py::none();
-    return log_of(*recorder);
+    if (!record) return py::none();
+    return log_of(*sim_->recorder());
   }
 
   bool tick(std::optional<double> period) {
@@ -129,22 +106,14 @@ class PyEngine {
     } release_busy{busy_};
     Engine& e = single("tick");
     if (finished_) throw Error("this engine has stopped; build a new one with Engine.from_scene");
-    if (!started_) {
-      rig_->start();
-      started_ = true;
-    }
+    started_ = true;
     const double dt = period ? *period : 1.0 / e.device().info().rate_hz;
     if (!(dt > 0)) throw py::value_error("tick: period must be positive (s)");
-    // What the fast servo loop does each tick (commands, tick, publish, then
-    // the simulated device advances by the period), with the advance held
-    // until the next tick: between calls the device's signals and
+    // One step of the simulator: the simulated device's advance over the
+    // previous period first, so that between calls the device's signals and
     // record_row() are those of the tick just made, as in run()'s log.
-    if (pending_advance_s_ > 0) e.device().advance(pending_advance_s_);
-    channel_.apply(e);
-    const bool ok = e.tick(dt);
-    channel_.publish(e);
-    pending_advance_s_ = dt;
-    channel_.collect();
+    const bool ok = sim_->step(dt);
+    sim_->channel().collect();
     return ok;
   }
 
@@ -153,8 +122,7 @@ class PyEngine {
       stop_ = true;  // a run on another thread stops at its next tick
       return;
     }
-    rig_->stop();
-    channel_.collect();
+    sim_->finish();
     if (started_) finished_ = true;
   }
 
@@ -163,11 +131,11 @@ class PyEngine {
     if (realtime_ && is_python_plugin(name)) throw Error(kRealtimeRefusal);
     PluginSection section{name, settings.is_none() ? nlohmann::json::object() : to_json(settings),
                           "swap_stabilizer(\"" + name + "\")"};
-    auto next = Engine::make_stabilizer(scene_, section, registry(), e.device().info());
+    auto next = build_stabilizer(scene_, section, registry(), e.device().info());
     std::lock_guard lock(producer_);  // the channel takes one producer thread at a time
-    if (!channel_.request_swap(std::move(next)))
+    if (!sim_->channel().request_swap(std::move(next)))
       throw Error("swap_stabilizer: the servo channel's queue is full; retry after a tick");
-    if (!busy_) channel_.collect();
+    if (!busy_) sim_->channel().collect();
   }
 
   void set_material(const py::object& which, std::optional<double> stiffness, std::optional<double> damping,
@@ -179,29 +147,29 @@ class PyEngine {
     if (damping) m.damping_N_s_per_m = *damping;
     if (friction) m.friction = *friction;
     std::lock_guard lock(producer_);
-    if (!channel_.request_material(index, m))
+    if (!sim_->channel().request_material(index, m))
       throw Error("set_material: the servo channel's queue is full; retry after a tick");
     materials_[index] = m;
   }
 
-  py::dict last() const { return record_of(rig_->engine(0).last()); }
+  py::dict last() const { return record_of(sim_->rig().engine(0).last()); }
 
   py::dict latest() const {
     std::uint64_t sequence = 0;
-    py::dict d = record_of(channel_.latest(&sequence));
+    py::dict d = record_of(channel().latest(&sequence));
     d["sequence"] = sequence;
     return d;
   }
 
   py::array_t<double> record_row() const {
-    py::array_t<double> row(rig_->record_columns().size());
-    rig_->record_row(std::span<double>(row.mutable_data(), static_cast<std::size_t>(row.size())));
+    py::array_t<double> row(sim_->rig().record_columns().size());
+    sim_->rig().record_row(std::span<double>(row.mutable_data(), static_cast<std::size_t>(row.size())));
     return row;
   }
 
-  std::vector<std::string> columns() const { return rig_->record_columns(); }
-  std::string fault() const { return rig_->fault(); }
-  double rate_hz() const { return rig_->engine(0).device().info().rate_hz; }
+  std::vector<std::string> columns() const { return sim_->rig().record_columns(); }
+  std::string fault() const { return sim_->rig().fault(); }
+  double rate_hz() const { return sim_->rig().engine(0).device().info().rate_hz; }
   py::object report() const { return report_.empty() ? py::object(py::none()) : py::object(report_); }
 
  private:
@@ -212,10 +180,14 @@ class PyEngine {
       throw Error(std::string(what) + ": this engine is already running on another thread");
   }
   Engine& single(const char* what) {
-    if (rig_->size() != 1)
-      throw Error(std::string(what) + ": the scene has " + std::to_string(rig_->size()) +
+    if (sim_->rig().size() != 1)
+      throw Error(std::string(what) + ": the scene has " + std::to_string(sim_->rig().size()) +
                   " devices; only run() drives a rig of several");
-    return rig_->engine(0);
+    return sim_->rig().engine(0);
+  }
+  const ServoChannel& channel() const {
+    if (!sim_->has_channel()) throw Error("latest: the scene has several devices; read each run's log instead");
+    return const_cast<Simulator&>(*sim_).channel();
   }
   std::size_t object_index(const py::object& which) const {
     if (py::isinstance<py::str>(which)) {
@@ -274,15 +246,13 @@ class PyEngine {
   }
 
   Scene scene_;
-  std::unique_ptr<Rig> rig_;
+  std::unique_ptr<Simulator> sim_;
   std::vector<Material> materials_;
-  ServoChannel channel_;
   std::mutex producer_;
   std::atomic<bool> busy_{false};
   std::atomic<bool> stop_{false};
   std::atomic<bool> realtime_{false};
   bool started_ = false, finished_ = false;
-  double pending_advance_s_ = 0.0;  // s the simulated device still has to advance (tick())
   py::dict report_;
 };
 

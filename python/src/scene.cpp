@@ -38,8 +38,8 @@ void bind_scene(py::module_& m) {
       .def_readonly("description", &Scene::description)
       .def_readonly("duration_s", &Scene::duration_s)
       .def_readonly("seed", &Scene::seed)
-      .def_property_readonly("device", [](const Scene& s) { return s.device.plugin; }, "device plugin name")
-      .def_property_readonly("stabilizer", [](const Scene& s) { return s.stabilizer.plugin; },
+      .def_property_readonly("device", [](const Scene& s) { return s.devices[0].device.plugin; }, "device plugin name (the first device)")
+      .def_property_readonly("stabilizer", [](const Scene& s) { return s.devices[0].stabilizer.plugin; },
                              "stabilizer plugin name")
       .def_property_readonly("device_count", &Scene::device_count)
       .def_property_readonly("objects",

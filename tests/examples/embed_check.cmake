@@ -22,3 +22,7 @@ endif()
 if(NOT step_output MATCHES "force: last (0\\.9[0-9]+|1\\.0[0-9]+) N")
   message(FATAL_ERROR "unexpected force in:\n${step_output}")
 endif()
+# The swap halfway went through the servo channel.
+if(NOT step_output MATCHES "with damping")
+  message(FATAL_ERROR "the stabilizer was not swapped to damping:\n${step_output}")
+endif()

@@ -20,6 +20,8 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "fuzz_target.hpp"
+#include "haptic/own_scheduler.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/registry.hpp"
@@ -118,7 +120,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     registry.register_static(&haptic::plugins::phantom::descriptor);
     registry.register_static(&haptic::plugins::bullet::descriptor);
     registry.register_static(&haptic::plugins::none::descriptor);
-    auto engine = haptic::Engine::from_scene(scene(), registry);
+    auto engine = haptic::build_engine(scene(), registry);
     try {
       engine->start();
     } catch (const haptic::DeviceError&) {
@@ -126,14 +128,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       return 0;
     }
     try {
-      engine->device().start_scheduler(&servo_tick, engine.get());
+      engine->device().own_scheduler()->start_scheduler(&servo_tick, engine.get());
     } catch (const haptic::DeviceError&) {
       engine->stop();
       check_closed(hd.report(), "a failed hdScheduleAsynchronous");
       return 0;
     }
     run(hd, *engine);
-    engine->device().stop_scheduler();
+    engine->device().own_scheduler()->stop_scheduler();
     engine->stop();
     check_closed(hd.report(), "stop()");
   } catch (const std::exception& e) {

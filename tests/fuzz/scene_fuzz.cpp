@@ -10,6 +10,7 @@
 #include <typeinfo>
 
 #include "fuzz_target.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/registry.hpp"
@@ -55,7 +56,7 @@ void run(const haptic::Scene& loaded) {
 
   std::unique_ptr<haptic::Rig> rig;
   try {
-    rig = haptic::Rig::from_scene(scene, registry);
+    rig = haptic::build_rig(scene, registry);
     rig->start();
   } catch (const haptic::Error& e) {
     haptic::fuzz::note(std::string("refused: ") + e.what());

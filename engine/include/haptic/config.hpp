@@ -1,8 +1,9 @@
 #pragma once
-// Configuration keys a plugin declares, and the validated configuration an
-// instance receives. The registry checks a scene's plugin section against the
-// keys (unknown key, wrong type, wrong unit, out of range) and converts every
-// quantity to SI before the plugin sees it.
+// Key tables, and the validated configuration a section becomes. A plugin
+// declares its keys; the scene's objects, materials and shapes are declared
+// the same way, so every key of a scene gets the same checks (unknown key
+// with "did you mean", wrong type, wrong unit, out of range) and the same
+// messages, and every quantity is converted to SI before anyone reads it.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -32,9 +33,10 @@ struct ConfigKey {
   const char* default_value;  // JSON text or a quantity ("0.8 N/mm"); "auto" = derived by
                               // the plugin (see description); "" = required
   const char* description;    // one line, with the origin of the default
-  double min = -1e300;        // allowed range in SI (quantity, integer)
-  double max = 1e300;
+  double min = -1e300;        // allowed range in SI (quantity, vector3 elements, integer);
+  double max = 1e300;         // max = +inf also allows an infinite value
   const char* choices = "";   // for string keys: "literal|every_sample"
+  bool min_exclusive = false; // the value must be above min, not at it ("> 0")
 };
 
 // The validated configuration of one plugin instance, all quantities in SI.
@@ -53,6 +55,8 @@ class BOOST_SYMBOL_VISIBLE Config {
   std::string string(const std::string& key) const;
   Eigen::Vector3d vector(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key) const;
+  // The value as validated, or JSON null when the key is absent or "auto".
+  const nlohmann::json& raw_or_null(const std::string& key) const;
 
   const nlohmann::json& values() const { return values_; }
   // File and JSON path of this section, for messages ("scenes/a.json: stabilizer").
@@ -65,9 +69,12 @@ class BOOST_SYMBOL_VISIBLE Config {
 };
 
 // Checks `section` (without its "plugin" key) against `keys`, fills defaults
-// and converts quantities to SI. Throws SceneError naming `where` + key.
+// and converts quantities to SI. `what` names the section in messages
+// ("plugin \"sfa\"", "a box object"). `where` is "FILE: json.path" (or a
+// bare "FILE" for a document's top level). Throws SceneError naming
+// `where` + key.
 BOOST_SYMBOL_VISIBLE Config validate_config(const nlohmann::json& section, const ConfigKey* keys,
                                             std::size_t key_count, const std::string& where,
-                                            const std::string& plugin_name);
+                                            const std::string& what);
 
 }  // namespace haptic

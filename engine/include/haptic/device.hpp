@@ -2,6 +2,13 @@
 // An impedance-type haptic device: the engine reads its position and writes
 // a force. World frame as OpenHaptics: x right, y up, z toward the user.
 // Everything in SI; a driver converts at its own boundary.
+//
+// The interface is what every device has: a lifecycle, read and write.
+// What only some devices have is an optional capability, asked for by a
+// typed accessor that returns null when the device lacks it:
+//   simulation()      physics the engine advances (simulation.hpp)
+//   recorded_input()  recorded motion that can come to an end (recorded_input.hpp)
+//   own_scheduler()   a vendor library that runs the servo thread (own_scheduler.hpp)
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -12,6 +19,10 @@
 #include "haptic/signals.hpp"
 
 namespace haptic {
+
+class Simulation;
+class RecordedInput;
+class OwnScheduler;
 
 struct DeviceInfo {
   std::string model;
@@ -37,16 +48,13 @@ struct DeviceState {
   double time_s = 0.0;                                   // device time stamp
 };
 
-// Called by a device that has its own servo scheduler (the Phantom's) once
-// per period; returns false to stop the scheduler.
-using ServoCallback = bool (*)(void* user) noexcept;
-
 // Lifecycle (the engine calls these in order): open -> enable_forces ->
 // {read, write}* -> disable_forces -> close. open() and enable_forces() may
 // throw DeviceError; read() and write() never allocate and should not throw:
-// they return false on a fault and last_error() says why. (They are not
+// they return false on a fault and last_error() says why (the one string
+// the fault path copies, once, when the engine stops). They are not
 // declared noexcept so that the engine can catch a plugin that throws
-// anyway and stop it with zero force instead of terminating.)
+// anyway and stop it with zero force instead of terminating.
 class BOOST_SYMBOL_VISIBLE Device : public SignalSource {
  public:
   ~Device() override;
@@ -63,23 +71,11 @@ class BOOST_SYMBOL_VISIBLE Device : public SignalSource {
   virtual bool write(const Eigen::Vector3d& force_N) = 0;
   virtual std::string last_error() const;
 
-  // Simulated devices integrate their physics here: `dt_s` seconds with the
-  // last written force held (zero-order hold). Hardware ignores it.
-  virtual bool is_simulated() const;
-  virtual void advance(double dt_s);
-  // A device that plays recorded input (the replay device) answers true once
-  // read() has failed because the input is used up: the engine then stops
-  // with zero force and no fault, as at the end of the run's duration.
-  virtual bool input_ended() const noexcept;
-  // Back to the initial state (simulated devices), with a new random seed.
-  virtual void reset(std::uint64_t seed);
-
-  // Devices whose vendor library runs the servo thread (OpenHaptics) report
-  // true and call `tick(user)` from it until it returns false or
-  // stop_scheduler() is called.
-  virtual bool has_own_scheduler() const;
-  virtual void start_scheduler(ServoCallback tick, void* user);
-  virtual void stop_scheduler() noexcept;
+  // Optional capabilities (null: the device has none). The object returned
+  // lives as long as the device.
+  virtual Simulation* simulation() noexcept;
+  virtual const RecordedInput* recorded_input() const noexcept;
+  virtual OwnScheduler* own_scheduler() noexcept;
 };
 
 }  // namespace haptic

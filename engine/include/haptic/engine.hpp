@@ -1,12 +1,18 @@
 #pragma once
 // The engine: one device, one collision backend, one active stabilizer and
 // the safety layer, run one tick at a time:
-//   read device -> query collision -> stabilize -> safety -> write force.
-// tick() never allocates, locks, logs or throws.
+//   read device -> query collision -> stabilize -> blend -> friction ->
+//   safety -> write force.
+// tick() never allocates, locks, logs or throws; on a fault it zeroes the
+// force and keeps the reason in a buffer reserved at construction (the
+// device's last_error() string is the one copy the fault path may make).
+// Building an engine from a scene is the scene builder's (scene_builder.hpp);
+// driving it in a loop is the simulator's (simulator.hpp).
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,9 +21,7 @@
 
 #include "haptic/collision.hpp"
 #include "haptic/device.hpp"
-#include "haptic/registry.hpp"
 #include "haptic/safety.hpp"
-#include "haptic/scene.hpp"
 #include "haptic/stabilizer.hpp"
 #include "haptic/surface_friction.hpp"
 
@@ -49,13 +53,6 @@ class BOOST_SYMBOL_VISIBLE Engine {
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
-  // Builds every component the scene names through the registry.
-  static std::unique_ptr<Engine> from_scene(const Scene& scene, PluginRegistry& registry);
-  // A stabilizer for this engine's device from a scene section (for swaps;
-  // call off the servo thread).
-  static std::unique_ptr<Stabilizer> make_stabilizer(const Scene& scene, const PluginSection& section,
-                                                     PluginRegistry& registry, const DeviceInfo& device);
-
   // Lifecycle: start() opens the device and enables forces (may throw
   // DeviceError); stop() zeroes the force, disables and closes. Idempotent.
   void start();
@@ -84,8 +81,8 @@ class BOOST_SYMBOL_VISIBLE Engine {
     return blend_elapsed_s_ >= options_.swap_blend_s ? 1.0 : blend_elapsed_s_ / options_.swap_blend_s;
   }
 
-  // Back to the initial state (device with `seed`, proxy, stabilizer, safety,
-  // time), for exact replays.
+  // Back to the initial state (a simulated device with `seed`, proxy,
+  // stabilizer, safety, time), for exact replays.
   void reset(std::uint64_t seed);
 
   Device& device() { return *device_; }
@@ -106,7 +103,7 @@ class BOOST_SYMBOL_VISIBLE Engine {
   void record_row(std::span<double> row) const noexcept;
 
  private:
-  void fail(const char* component, const std::string& message) noexcept;
+  void fail(const char* component, const char* message) noexcept;
   void zero_and_disable() noexcept;
 
   std::unique_ptr<Device> device_;

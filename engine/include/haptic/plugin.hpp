@@ -22,7 +22,11 @@
 namespace haptic {
 
 // Bump whenever any interface header changes layout or virtual functions.
-inline constexpr std::uint32_t kPluginAbiVersion = 3;  // 2: DeviceInfo has a workspace; 3: Device::input_ended()
+// 2: DeviceInfo has a workspace; 3: Device::input_ended(); 4: simulation,
+// recorded input and own scheduler became optional device capabilities, the
+// operator reaches a simulated device through its Simulation, ConfigKey has
+// min_exclusive.
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 enum class PluginKind : std::uint32_t { device = 1, collision = 2, stabilizer = 3 };
 
@@ -35,8 +39,6 @@ struct PluginContext {
   std::uint64_t seed = 1;                  // for randomized models (operator noise)
   const DeviceInfo* device = nullptr;      // collision + stabilizer: the device they serve
   std::span<const SceneObject> objects;    // collision: the scene's objects
-  const nlohmann::json* operator_spec = nullptr;  // device: the scene's "operator" section
-  std::string operator_where;              // file + path of operator_spec, for messages
 };
 
 struct PluginDescriptor {

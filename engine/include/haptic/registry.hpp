@@ -11,7 +11,7 @@
 #include <boost/config.hpp>
 
 #include "haptic/plugin.hpp"
-#include "haptic/scene.hpp"
+#include "haptic/plugin_section.hpp"
 
 namespace haptic {
 

@@ -14,15 +14,12 @@
 #include <boost/config.hpp>
 
 #include "haptic/engine.hpp"
-#include "haptic/registry.hpp"
-#include "haptic/scene.hpp"
 
 namespace haptic {
 
 class BOOST_SYMBOL_VISIBLE Rig {
  public:
-  // One engine per device of the scene (Scene::for_device), in its order.
-  static std::unique_ptr<Rig> from_scene(const Scene& scene, PluginRegistry& registry);
+  // build_rig() (scene_builder.hpp) makes one from a scene.
   Rig(std::vector<std::string> names, std::vector<std::unique_ptr<Engine>> engines);
   // A rig of one engine it does not own (how run(Engine&) drives an engine).
   static Rig of(Engine& engine);
@@ -41,8 +38,9 @@ class BOOST_SYMBOL_VISIBLE Rig {
   // others are then stopped too, with zero force.
   bool tick(double period_s) noexcept;
   void emergency_stop(const char* reason) noexcept;
-  // Advances the clocks of the simulated devices still running, s.
-  void advance(double dt_s);
+  // Advances the physics of the simulated devices still running by dt_s
+  // (the force just written held); hardware is left alone.
+  void advance(double dt_s) noexcept;
   // "" while running; else the first fault, prefixed with its device's name
   // when there are several.
   std::string fault() const;

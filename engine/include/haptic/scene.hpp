@@ -10,26 +10,27 @@
 #include <boost/config.hpp>
 #include <nlohmann/json.hpp>
 
+#include "haptic/plugin_section.hpp"
 #include "haptic/scene_object.hpp"
+#include "haptic/simulation.hpp"
 
 namespace haptic {
 
-// One plugin instance of the scene: {"plugin": "sfa", "kv": "0.8 N/mm", ...}.
-struct PluginSection {
-  std::string plugin;
-  nlohmann::json config = nlohmann::json::object();  // the section without "plugin"/"profile"
-  std::string where;  // "scenes/a.json: stabilizer", for messages
-};
-
-// One device of a scene that lists several ("devices": [...], docs/scenes.md):
-// each has its own collision proxy, stabilizer instance and safety layer,
-// and all are ticked in one servo loop (haptic/rig.hpp).
+// One device of the scene with what drives it. A scene with one "device"
+// has one, with an empty name; a scene with a "devices" list (docs/scenes.md)
+// has one per entry, each with its own collision proxy, stabilizer instance
+// and safety layer, all ticked in one servo loop (haptic/rig.hpp).
 struct SceneDevice {
-  std::string name;
+  std::string name;              // "" for the one device of a scene with "device"
   PluginSection device;          // profile already merged in
   PluginSection stabilizer;      // its own, or the scene's
   nlohmann::json operator_spec;  // its own "operator", or the scene's (or null)
+  std::string operator_where;    // file + JSON path of operator_spec, for messages
   std::uint64_t seed = 1;        // its own, or the scene's seed + its index
+  // sample > 0: the simulated operator is that hand of the population drawn
+  // from population.seed instead (docs/operators.md, "Populations"; the
+  // benchmark's --operators, `--operator-sample K`). with_operator_sample() sets it.
+  PopulationRequest population;
 };
 
 struct Scene {
@@ -39,22 +40,16 @@ struct Scene {
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::vector<std::filesystem::path> plugin_paths;  // extra plugin directories, absolute
-  PluginSection device;       // profile already merged in
   PluginSection collision;
-  PluginSection stabilizer;
   std::vector<SceneObject> objects;
-  nlohmann::json operator_spec;  // the "operator" section, or null
-  nlohmann::json resolved;       // the whole document after profile merge and overrides
-  // A scene with several devices lists them here; device, stabilizer,
-  // operator_spec and seed are then those of the first. Empty for a scene
-  // with one "device".
-  std::vector<SceneDevice> devices;
+  std::vector<SceneDevice> devices;  // never empty
+  nlohmann::json resolved;           // the whole document after profile merge and overrides
 
   std::filesystem::path directory() const { return file.parent_path(); }
-  std::size_t device_count() const { return devices.empty() ? 1 : devices.size(); }
-  // The one-device scene of device `index`: the same objects, collision and
-  // duration with that device's sections and seed. Throws SceneError past
-  // the last device.
+  std::size_t device_count() const { return devices.size(); }
+  // The scene of device `index` alone: the same objects, collision and
+  // duration with that device (named as in the scene) and its seed as the
+  // scene's. Throws SceneError past the last device.
   BOOST_SYMBOL_VISIBLE Scene for_device(std::size_t index) const;
 };
 
@@ -73,6 +68,15 @@ BOOST_SYMBOL_VISIBLE Scene parse_scene(nlohmann::json document, const std::files
 // parses as JSON, else a string ("0.8 N/mm"). Throws SceneError.
 BOOST_SYMBOL_VISIBLE void apply_override(nlohmann::json& document, const std::string& assignment,
                                          const std::string& file_for_messages);
+
+// The scene with every device's operator replaced by hand `sample` of the
+// population drawn from that device's seed (sample 0: the scene as it is).
+BOOST_SYMBOL_VISIBLE Scene with_operator_sample(const Scene& scene, int sample);
+
+// A JSON data file read as scenes are: comments allowed, a duplicate key
+// refused with its JSON path, errors with the file's line and column; `what`
+// says what it is ("collision cases"). Throws SceneError.
+BOOST_SYMBOL_VISIBLE nlohmann::json read_json_document(const std::filesystem::path& file, const char* what);
 
 // Where a device profile named in a scene is found: a path (relative to the
 // scene) when it contains '/' or ends in .json; otherwise NAME.json in

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "haptic/bench/stabilizer_swap.hpp"
 #include "haptic/errors.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/units.hpp"
 
 namespace haptic::view {
@@ -31,12 +31,12 @@ LiveSource::LiveSource(const Scene& scene, PluginRegistry& registry, ServoChanne
   summary_.name = scene.name;
   summary_.description = scene.description;
   summary_.device = device_;
-  summary_.device_name = device_.model.empty() ? scene.device.plugin : device_.model;
+  summary_.device_name = device_.model.empty() ? scene.devices[0].device.plugin : device_.model;
   summary_.objects = scene.objects;
-  summary_.stabilizer = scene.stabilizer.plugin;
+  summary_.stabilizer = scene.devices[0].stabilizer.plugin;
   summary_.controls = true;
   signal_names_.push_back(engine.stabilizer().signal_names());
-  channel_.set_label(scene.stabilizer.plugin);
+  channel_.set_label(scene.devices[0].stabilizer.plugin);
 }
 
 nlohmann::json LiveSource::scene() const { return scene_message(summary_); }
@@ -83,8 +83,8 @@ nlohmann::json LiveSource::swap(const nlohmann::json& message) {
   }
   // The scene's keys the new plugin knows (kv, ...) are kept, as `run --stabilizer` does.
   Scene next = scene_;
-  bench::replace_stabilizer(next, name, registry_);
-  auto stabilizer = Engine::make_stabilizer(next, next.stabilizer, registry_, device_);
+  replace_stabilizer(next, name, registry_);
+  auto stabilizer = build_stabilizer(next, next.devices[0].stabilizer, registry_, device_);
   std::vector<std::string> names = stabilizer->signal_names();
   const double force = channel_.latest().applied_force_N.norm();
   if (!channel_.request_swap(std::move(stabilizer), name))

@@ -115,9 +115,9 @@ LogSource::LogSource(const std::filesystem::path& csv, const Scene* scene, const
   summary_.mode = "log";
   summary_.name = scene ? scene->name : csv.stem().string();
   summary_.description = "recorded log " + csv.filename().string();
-  summary_.device_name = device.empty() ? (scene ? scene->device.plugin : std::string("recorded")) : device;
+  summary_.device_name = device.empty() ? (scene ? scene->devices[0].device.plugin : std::string("recorded")) : device;
   if (scene) summary_.objects = scene->objects;
-  summary_.stabilizer = scene ? scene->stabilizer.plugin : "recorded";
+  summary_.stabilizer = scene ? scene->devices[0].stabilizer.plugin : "recorded";
   summary_.controls = false;
   summary_.playback = {{"duration_s", end_s() - start_s()}, {"rows", rows_}};
 }

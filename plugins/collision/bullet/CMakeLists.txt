@@ -28,7 +28,3 @@ haptic_add_plugin(NAME bullet KIND collision
     mesh_loader.cpp
   LIBRARIES haptic_bullet_collision_libs tinyobjloader::tinyobjloader_double)
 
-# Stand-alone collision benchmark driver (not built by default).
-add_executable(haptic_bullet_collision_bench EXCLUDE_FROM_ALL tools/collision_bench.cpp)
-target_link_libraries(haptic_bullet_collision_bench PRIVATE haptic::bench)
-add_dependencies(haptic_bullet_collision_bench haptic_collision_bullet)

@@ -59,7 +59,6 @@ class ForceDimensionDevice final : public Device {
   bool read(DeviceState& out) noexcept override;
   bool write(const Eigen::Vector3d& force_N) noexcept override;
   std::string last_error() const override;
-  bool has_own_scheduler() const override { return false; }
 
   const Nominal& nominal() const { return nominal_; }
   const std::vector<std::string>& warnings() const { return warnings_; }

@@ -14,12 +14,13 @@
 #include <Eigen/Core>
 
 #include "haptic/device.hpp"
+#include "haptic/own_scheduler.hpp"
 #include "hd_api.hpp"
 #include "hd_library.hpp"
 
 namespace haptic::plugins::phantom {
 
-class PhantomDevice final : public Device {
+class PhantomDevice final : public Device, public OwnScheduler {
  public:
   struct Settings {
     DeviceInfo profile;                        // from the scene's device section (SI)
@@ -53,7 +54,7 @@ class PhantomDevice final : public Device {
   bool write(const Eigen::Vector3d& force_N) noexcept override;
   std::string last_error() const override;
 
-  bool has_own_scheduler() const override { return true; }
+  OwnScheduler* own_scheduler() noexcept override { return this; }
   void start_scheduler(ServoCallback tick, void* user) override;
   void stop_scheduler() noexcept override;
 

@@ -3,8 +3,9 @@
 // log's position (and velocity) at the device's time, write() records the
 // force and moves nothing. The clock is the sum of advance(dt) calls (the
 // fast loop and the real-time loop both call it after each tick), so the
-// replay runs at the scene's device rate in either mode. It reports itself
-// as simulated: it is no hardware, and --fast may drive it.
+// replay runs at the scene's device rate in either mode. It is its own
+// Simulation (no hardware: --fast may drive it; no energy bookkeeping, no
+// operator) and its own RecordedInput (the log comes to an end).
 //
 // At the end of the log read() returns false and last_error() says
 // "replay: <file> ended at t = ... s": the engine then stops with zero force.
@@ -16,12 +17,14 @@
 #include <Eigen/Core>
 
 #include "haptic/device.hpp"
+#include "haptic/recorded_input.hpp"
+#include "haptic/simulation.hpp"
 #include "log_cursor.hpp"
 #include "replay_log.hpp"
 
 namespace haptic::plugins::replay {
 
-class ReplayDevice final : public Device {
+class ReplayDevice final : public Device, public Simulation, public RecordedInput {
  public:
   ReplayDevice(DeviceInfo info, ReplayLog log);
   ReplayDevice(const ReplayDevice&) = delete;  // the cursor points into log_
@@ -35,9 +38,12 @@ class ReplayDevice final : public Device {
   bool read(DeviceState& out) noexcept override;
   bool write(const Eigen::Vector3d& force_N) noexcept override;
   std::string last_error() const override { return error_ ? *error_ : std::string(); }
-  bool is_simulated() const override { return true; }
+  Simulation* simulation() noexcept override { return this; }
+  const RecordedInput* recorded_input() const noexcept override { return this; }
+
   void advance(double dt_s) noexcept override;
   void reset(std::uint64_t seed) override;
+  bool input_ended() const noexcept override { return error_ == &ended_message_; }
 
   const std::vector<std::string>& signal_names() const override { return names_; }
   void read_signals(std::span<double> out) const noexcept override;
@@ -57,11 +63,6 @@ class ReplayDevice final : public Device {
   bool forces_ = false;
   // Messages built before the run: read() and write() never allocate.
   std::string ended_message_;
-
- public:
-  bool input_ended() const noexcept override { return error_ == &ended_message_; }
-
- private:
   std::string non_finite_message_;
   const std::string* error_ = nullptr;
   std::vector<std::string> names_;

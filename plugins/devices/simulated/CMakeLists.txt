@@ -5,6 +5,7 @@ haptic_add_plugin(NAME simulated KIND device SOURCES
   position_sensor.cpp
   operator_model.cpp
   operator_factory.cpp
+  operator_population.cpp
   prescribed_motion.cpp
   hand_script.cpp
   hand_operator.cpp)

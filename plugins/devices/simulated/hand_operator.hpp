@@ -42,6 +42,7 @@ class HandOperator final : public OperatorModel {
             const Eigen::Vector3d& v_m_per_s) noexcept override;
   void reset(std::uint64_t seed) noexcept override;
 
+  int segment() const noexcept override { return static_cast<int>(script_.segment()); }
   const std::vector<std::string>& signal_names() const override;
   void read_signals(std::span<double> out) const noexcept override;
 

@@ -104,24 +104,11 @@ constexpr std::array kDragKeys{
     ConfigKey{"speed", ConfigType::quantity, "m/s", "20 mm/s", "speed along the path", 1e-6, 100.0},
 };
 
-std::string list_names(std::span<const ConfigKey> keys) {
-  std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + std::string(k.name);
-  return s;
-}
-
 // Checks keys (besides "type") and converts to SI.
 Config check(const nlohmann::json& section, std::span<const ConfigKey> keys, const std::string& where,
              const std::string& what) {
   nlohmann::json rest = section;
   rest.erase("type");
-  for (const auto& [name, value] : rest.items()) {
-    bool known = name == "description" || name == "comment" || name.starts_with("_");
-    for (const auto& k : keys) known = known || name == k.name;
-    if (!known)
-      throw SceneError(where + "." + name + ": unknown key for " + what + " (known keys: type, " +
-                       list_names(keys) + ")");
-  }
   return haptic::validate_config(rest, keys.data(), keys.size(), where, what);
 }
 
@@ -292,6 +279,21 @@ std::unique_ptr<OperatorModel> make_operator(const nlohmann::json* spec, const s
   }
   if (type == "hand") return make_hand(*spec, where, handle_start_m, seed);
   throw SceneError(where + ".type: unknown operator type \"" + type + "\" (known: " + kTypes + ")");
+}
+
+std::vector<OperatorSegment> describe_script(const nlohmann::json& spec) {
+  std::vector<OperatorSegment> out;
+  if (!spec.is_object() || !spec.contains("script") || !spec["script"].is_array()) return out;
+  const auto& script = spec["script"];
+  for (std::size_t k = 0; k < script.size(); ++k) {
+    OperatorSegment s;
+    s.type = script[k].value("type", "");
+    s.holds_contact = s.type == "press" || s.type == "hold" || s.type == "cycles" || s.type == "drag";
+    if (s.type == "hold" && k > 0 && script[k - 1].value("type", "") == "press") s.continues = static_cast<int>(k) - 1;
+    out.push_back(std::move(s));
+  }
+  out.push_back({"end", true, -1});
+  return out;
 }
 
 }  // namespace haptic::plugins::simulated

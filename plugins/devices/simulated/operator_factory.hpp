@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "haptic/simulation.hpp"
 #include "operator_model.hpp"
 
 namespace haptic::plugins::simulated {
@@ -17,5 +18,12 @@ namespace haptic::plugins::simulated {
 // `handle_start_m` is the device's initial position (default reference start).
 std::unique_ptr<OperatorModel> make_operator(const nlohmann::json* spec, const std::string& where,
                                              const Eigen::Vector3d& handle_start_m, std::uint64_t seed);
+
+// The segments of a hand's script as the verdicts read them: press, hold,
+// cycles and drag mean to stay in contact, a hold right after a press
+// continues it, and after the script ("end") the reference holds still in
+// contact. Empty for an operator without a script. Call after make_operator
+// has checked the section.
+std::vector<OperatorSegment> describe_script(const nlohmann::json& spec);
 
 }  // namespace haptic::plugins::simulated

@@ -49,6 +49,9 @@ class OperatorModel {
   // Back to the initial state; `seed` drives any randomness.
   virtual void reset(std::uint64_t seed) noexcept = 0;
 
+  // The index of the script segment the operator is in (-1: no script).
+  virtual int segment() const noexcept { return -1; }
+
   // Extra signals (names with units) and their values.
   virtual const std::vector<std::string>& signal_names() const;
   virtual void read_signals(std::span<double> /*out*/) const noexcept {}

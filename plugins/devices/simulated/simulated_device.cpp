@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "haptic/errors.hpp"
+#include "operator_factory.hpp"
+#include "operator_population.hpp"
 #include "prescribed_motion.hpp"
 
 namespace haptic::plugins::simulated {
@@ -13,20 +15,25 @@ namespace haptic::plugins::simulated {
 SimulatedDevice::SimulatedDevice(const SimulatedDeviceParams& params, std::unique_ptr<OperatorModel> op,
                                  std::uint64_t seed)
     : params_(params),
-      op_(std::move(op)),
       dof_(params.info.dof),
       delay_(params.info.delay_samples),
       thermal_(params.info.max_force_N, params.info.continuous_force_N, params.thermal_time_constant_s),
-      sensor_(params.info.encoder_resolution_m, params.velocity_cutoff_Hz) {
+      sensor_(params.info.encoder_resolution_m, params.velocity_cutoff_Hz),
+      seed_(seed) {
   const DeviceInfo& i = params_.info;
   if (!(i.mass_kg > 0.0) || !(i.damping_N_s_per_m >= 0.0) || !(i.friction_N >= 0.0))
     throw DeviceError(i.model + ": the simulated device needs a mass > 0 and damping, friction >= 0");
   if (params_.substeps < 1) throw DeviceError(i.model + ": substeps must be at least 1");
-  if (op_) coupling_ = op_->coupling();
+  install_operator(std::move(op));
+}
+
+void SimulatedDevice::install_operator(std::unique_ptr<OperatorModel> op) {
+  op_ = std::move(op);
+  coupling_ = op_ ? op_->coupling() : OperatorCoupling{};
+  const DeviceInfo& i = params_.info;
   for (auto& a : axes_)
     a = AxisDynamics(i.mass_kg + coupling_.mass_kg, i.damping_N_s_per_m + coupling_.damping_N_s_per_m,
                      i.friction_N);
-
   names_ = {"true_x_m",           "true_y_m",           "true_z_m",
             "true_vx_m_per_s",    "true_vy_m_per_s",    "true_vz_m_per_s",
             "applied_force_x_N",  "applied_force_y_N",  "applied_force_z_N",
@@ -37,7 +44,30 @@ SimulatedDevice::SimulatedDevice(const SimulatedDeviceParams& params, std::uniqu
   own_signals_ = names_.size();
   if (op_)
     for (const auto& n : op_->signal_names()) names_.push_back(n);
-  reset(seed);
+  reset(seed_);
+}
+
+void SimulatedDevice::set_operator(const nlohmann::json& section, const std::string& where,
+                                   const PopulationRequest& request) {
+  OperatorDescription d;
+  d.section = section;
+  if (request.sample > 0) {
+    PopulationDraw draw;
+    d.section = sample_operator(section, where, params_.info.continuous_force_N, request, draw);
+    d.population = draw;
+  }
+  auto op = make_operator(&d.section, where, params_.initial_position_m, seed_);
+  if (d.section.is_object()) {
+    d.type = d.section.value("type", "");
+    d.segments = describe_script(d.section);
+  }
+  install_operator(std::move(op));
+  description_ = std::move(d);
+}
+
+bool SimulatedDevice::energy(EnergyBalance& out) const noexcept {
+  out = energy_;
+  return true;
 }
 
 double SimulatedDevice::kinetic() const noexcept {
@@ -46,6 +76,7 @@ double SimulatedDevice::kinetic() const noexcept {
 }
 
 void SimulatedDevice::reset(std::uint64_t seed) {
+  seed_ = seed;
   x_ = params_.initial_position_m;
   v_ = params_.initial_velocity_m_per_s;
   for (int a = dof_; a < 3; ++a) v_[a] = 0.0;  // locked axes
@@ -56,7 +87,7 @@ void SimulatedDevice::reset(std::uint64_t seed) {
   t_ = 0.0;
   applied_.setZero();
   operator_force_.setZero();
-  energy_ = DeviceEnergy{};
+  energy_ = EnergyBalance{};
   energy_.kinetic_J = kinetic();
   end_stop_hits_ = 0;
   delay_.reset();

@@ -21,6 +21,7 @@
 #include "axis_dynamics.hpp"
 #include "force_delay_line.hpp"
 #include "haptic/device.hpp"
+#include "haptic/simulation.hpp"
 #include "operator_model.hpp"
 #include "position_sensor.hpp"
 #include "thermal_limiter.hpp"
@@ -42,21 +43,16 @@ struct SimulatedDeviceParams {
   double fault_slow_write_us = 0.0;                                          // ... this much per call
 };
 
-// Cumulative energies since the start (or reset), J. Balance:
-// kinetic - kinetic(0) = actuator + operator - damping - friction - end_stop.
-struct DeviceEnergy {
-  double actuator_J = 0.0;  // work of the applied (saturated) actuator force on the handle
-  double operator_J = 0.0;  // work of the operator on the handle (incl. its coupled damping)
-  double damping_J = 0.0;   // dissipated by the device's own damping b_m
-  double friction_J = 0.0;  // dissipated by Coulomb friction
-  double kinetic_J = 0.0;   // now: handle (plus rigidly held hand) kinetic energy
-  double end_stop_J = 0.0;  // taken by the workspace's end stops
-};
-
-class SimulatedDevice final : public Device {
+// The device is its own Simulation (haptic/simulation.hpp): the engine
+// advances it, the benchmark reads its energy bookkeeping (EnergyBalance)
+// and gives it its operator (set_operator, from the scene's "operator"
+// section or a hand of the population).
+class SimulatedDevice final : public Device, public Simulation {
  public:
   SimulatedDevice(const SimulatedDeviceParams& params, std::unique_ptr<OperatorModel> op,
                   std::uint64_t seed);
+  // The operator for tests that build one by hand (set_operator parses a section).
+  void install_operator(std::unique_ptr<OperatorModel> op);
 
   const DeviceInfo& info() const override { return params_.info; }
   void open() override { open_ = true; }
@@ -69,9 +65,16 @@ class SimulatedDevice final : public Device {
   bool read(DeviceState& out) noexcept override;
   bool write(const Eigen::Vector3d& force_N) noexcept override;
   std::string last_error() const override { return error_; }
-  bool is_simulated() const override { return true; }
+  Simulation* simulation() noexcept override { return this; }
+
+  // Simulation
   void advance(double dt_s) noexcept override;
   void reset(std::uint64_t seed) override;
+  bool energy(EnergyBalance& out) const noexcept override;
+  void set_operator(const nlohmann::json& section, const std::string& where,
+                    const PopulationRequest& request = {}) override;
+  const OperatorDescription& operator_description() const override { return description_; }
+  int operator_segment() const noexcept override { return op_ ? op_->segment() : -1; }
 
   const std::vector<std::string>& signal_names() const override { return names_; }
   void read_signals(std::span<double> out) const noexcept override;
@@ -82,7 +85,7 @@ class SimulatedDevice final : public Device {
   const Eigen::Vector3d& applied_force() const noexcept { return applied_; }
   // Mean operator force over the last sample (impulse / dt), N.
   const Eigen::Vector3d& operator_force() const noexcept { return operator_force_; }
-  const DeviceEnergy& energy() const noexcept { return energy_; }
+  const EnergyBalance& energy() const noexcept { return energy_; }
   double time() const noexcept { return t_; }
   const SimulatedDeviceParams& params() const noexcept { return params_; }
   const ThermalLimiter& thermal() const noexcept { return thermal_; }
@@ -108,7 +111,9 @@ class SimulatedDevice final : public Device {
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d applied_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d operator_force_ = Eigen::Vector3d::Zero();
-  DeviceEnergy energy_;
+  EnergyBalance energy_;
+  OperatorDescription description_;
+  std::uint64_t seed_ = 1;
   double t_ = 0.0;
   long long end_stop_hits_ = 0;  // substeps that ended on an end stop
   bool open_ = false, forces_ = false;

@@ -6,7 +6,6 @@
 
 #include "haptic/device_profile.hpp"
 #include "haptic/errors.hpp"
-#include "operator_factory.hpp"
 
 namespace haptic::plugins::simulated {
 namespace {
@@ -61,9 +60,8 @@ std::unique_ptr<SimulatedDevice> make_simulated_device(const haptic::PluginConte
   p.fault_slow_write_at_s = c.number("fault_slow_write_at");
   p.fault_slow_write_for_s = c.number("fault_slow_write_for");
   p.fault_slow_write_us = c.number("fault_slow_write") * 1e6;
-  const std::string where = context.operator_where.empty() ? "operator" : context.operator_where;
-  auto op = make_operator(context.operator_spec, where, p.initial_position_m, context.seed);
-  return std::make_unique<SimulatedDevice>(p, std::move(op), context.seed);
+  // The operator comes later, through the device's Simulation (set_operator).
+  return std::make_unique<SimulatedDevice>(p, nullptr, context.seed);
 }
 
 const haptic::PluginDescriptor* descriptor() {

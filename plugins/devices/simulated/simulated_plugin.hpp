@@ -16,8 +16,9 @@ const haptic::PluginDescriptor* descriptor();
 // device profile and simulation keys, haptic/device_profile.hpp).
 std::span<const haptic::ConfigKey> plugin_keys();
 
-// Builds the device from a validated configuration (profile + plugin keys)
-// and the scene's operator section. Throws SceneError naming the key.
+// Builds the device from a validated configuration (profile + plugin keys),
+// without an operator (Simulation::set_operator gives it one). Throws
+// SceneError naming the key.
 std::unique_ptr<SimulatedDevice> make_simulated_device(const haptic::PluginContext& context);
 
 }  // namespace haptic::plugins::simulated

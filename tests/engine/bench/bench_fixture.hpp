@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/report.hpp"
-#include "haptic/bench/run_matrix.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/report/report.hpp"
+#include "haptic/bench/runner/run_matrix.hpp"
 #include "test_paths.hpp"
 
 namespace haptic::test {

@@ -9,13 +9,14 @@
 
 #include "haptic/collision.hpp"
 #include "haptic/device.hpp"
+#include "haptic/simulation.hpp"
 #include "haptic/stabilizer.hpp"
 
 namespace haptic::test {
 
 // Moves at a constant velocity along y, ignoring the force; remembers the
 // force it was given. Can be told to report NaN or a read fault.
-class ScriptedDevice final : public Device {
+class ScriptedDevice final : public Device, public Simulation {
  public:
   explicit ScriptedDevice(double y0 = 0.001, double vy = -0.01) : y0_(y0), vy_(vy) {
     info_.model = "scripted";
@@ -48,7 +49,7 @@ class ScriptedDevice final : public Device {
     return true;
   }
   std::string last_error() const override { return "encoder cable unplugged"; }
-  bool is_simulated() const override { return true; }
+  Simulation* simulation() noexcept override { return this; }
   void advance(double dt) noexcept override {
     if (!freeze_time) t_ += dt;
   }

@@ -32,7 +32,7 @@ Rig make_rig(double y0 = 0.001, double vy = -0.01, double stiffness = kK, haptic
 
 void step(Engine& e) {
   REQUIRE(e.tick(kT));
-  e.device().advance(kT);
+  e.device().simulation()->advance(kT);
 }
 }  // namespace
 

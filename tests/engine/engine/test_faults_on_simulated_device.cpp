@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "fakes.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "test_paths.hpp"
 
@@ -21,11 +22,11 @@ double applied_y(const haptic::Engine& engine) {
 
 std::unique_ptr<haptic::Engine> pressed_flat_wall() {
   const auto scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"));
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
   engine->start();
   for (int i = 0; i < 1500; ++i) {  // settled on the floor: about 1 N
     REQUIRE(engine->tick(1e-3));
-    engine->device().advance(1e-3);
+    engine->device().simulation()->advance(1e-3);
   }
   REQUIRE(applied_y(*engine) == Approx(1.0).margin(0.05));
   return engine;
@@ -36,7 +37,7 @@ void swap_now(haptic::Engine& engine, std::unique_ptr<haptic::Stabilizer> s) {
   // Finish the blend so the new stabilizer acts alone.
   for (int i = 0; i < 60 && engine.running(); ++i) {
     if (!engine.tick(1e-3)) break;
-    engine.device().advance(1e-3);
+    engine.device().simulation()->advance(1e-3);
   }
 }
 }  // namespace
@@ -47,7 +48,7 @@ TEST_CASE("a stabilizer that throws on the simulated device: zero applied force"
   thrower->throw_at_call = 5;
   swap_now(*engine, std::move(thrower));
   CHECK(engine->fault() == "stabilizer: threw in the servo tick: boom");
-  engine->device().advance(1e-3);
+  engine->device().simulation()->advance(1e-3);
   CHECK(applied_y(*engine) == 0.0);
 }
 
@@ -57,6 +58,6 @@ TEST_CASE("a stabilizer that returns NaN on the simulated device: zero applied f
   nan->produce_nan = true;
   swap_now(*engine, std::move(nan));
   CHECK(engine->fault() == "safety: the commanded force is not finite (NaN or Inf)");
-  engine->device().advance(1e-3);
+  engine->device().simulation()->advance(1e-3);
   CHECK(applied_y(*engine) == 0.0);
 }

@@ -9,24 +9,25 @@
 
 #include <catch2/catch.hpp>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 
 TEST_CASE("the flat-wall scene logs K times the quantized penetration", "[end_to_end]") {
   const haptic::Scene scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"));
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
   const double K = scene.objects.at(0).material.stiffness_N_per_m;
   const double q = engine->device().info().encoder_resolution_m;
   REQUIRE(K == Approx(800.0));
   REQUIRE(q == Approx(3e-5));
 
-  haptic::Recorder recorder(engine->record_columns(), 4000);
+  haptic::Simulator sim(*engine);
+  const haptic::Recorder& recorder = sim.record(4000);
   haptic::RunOptions options;
   options.duration_s = scene.duration_s;
-  options.recorder = &recorder;
-  const haptic::RunReport report = haptic::run(*engine, options);
+  const haptic::RunReport report = sim.run(options);
   REQUIRE(report.stop_reason.empty());
   REQUIRE(recorder.rows() == 2000);
 
@@ -56,13 +57,13 @@ TEST_CASE("a push with nothing to stop it lands on the Premium's workspace end s
   // stops it at y = -133.5 mm (it used to fall on to -1.6 m in 2 s).
   const std::vector<std::string> overrides{"objects.0.position=[\"0 m\", \"-2 m\", \"0 m\"]"};
   const haptic::Scene scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"), overrides);
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
   REQUIRE(engine->device().info().workspace_min_m.y() == Approx(-0.1335));
-  haptic::Recorder recorder(engine->record_columns(), 4000);
+  haptic::Simulator sim(*engine);
+  const haptic::Recorder& recorder = sim.record(4000);
   haptic::RunOptions options;
   options.duration_s = scene.duration_s;
-  options.recorder = &recorder;
-  REQUIRE(haptic::run(*engine, options).stop_reason.empty());
+  REQUIRE(sim.run(options).stop_reason.empty());
   const auto y = recorder.series("device.true_y_m");
   CHECK(*std::min_element(y.begin(), y.end()) >= -0.1335 - 1e-12);
   CHECK(y.back() == Approx(-0.1335).margin(1e-9));

@@ -115,7 +115,7 @@ TEST_CASE("a plugin is configured from a scene section with units", "[registry]"
         "scene.json: stabilizer.gain: expected a stiffness (N/m), found \"5 mm\" (a length (m))");
   section.config = {{"gian", 3}};
   CHECK(error_of([&] { r.create_stabilizer(section, {}); }) ==
-        "scene.json: stabilizer.gian: unknown key for plugin \"test_spring\" (known keys: gain)");
+        "scene.json: stabilizer.gian: unknown key for plugin \"test_spring\"; did you mean \"gain\"? (known keys: gain)");
   section.plugin = "nope";
   CHECK_THAT(error_of([&] { r.create_stabilizer(section, {}); }),
              Catch::StartsWith("scene.json: stabilizer.plugin: unknown stabilizer plugin \"nope\"; found: test_spring"));

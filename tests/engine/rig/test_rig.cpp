@@ -8,9 +8,10 @@
 
 #include "alloc_counter.hpp"
 #include "fakes.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/rig.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -25,13 +26,13 @@ Scene two_hands(std::vector<std::string> overrides = {}) {
 }
 
 std::unique_ptr<Recorder> run_fast(Rig& rig, double duration_s) {
-  auto recorder = std::make_unique<Recorder>(rig.record_columns(), 4000);
+  haptic::Simulator sim(rig);
+  sim.record(4000);
   haptic::RunOptions o;
   o.duration_s = duration_s;
-  o.recorder = recorder.get();
-  const auto report = haptic::run(rig, o);
+  const auto report = sim.run(o);
   REQUIRE(report.stop_reason.empty());
-  return recorder;
+  return sim.take_recorder();
 }
 
 json two_device_doc() {
@@ -61,13 +62,13 @@ std::string scene_error(json doc, std::vector<std::string> overrides = {}) {
 TEST_CASE("two devices on one box give, tick by tick, the forces of two one-device runs", "[rig]") {
   const Scene scene = two_hands();
   REQUIRE(scene.device_count() == 2);
-  auto rig = Rig::from_scene(scene, haptic::test::registry());
+  auto rig = build_rig(scene, haptic::test::registry());
   const auto both = run_fast(*rig, 2.0);
   REQUIRE(both->rows() == 2000);
 
   for (std::size_t i = 0; i < 2; ++i) {
     const std::string name = scene.devices[i].name;
-    auto alone = haptic::Engine::from_scene(scene.for_device(i), haptic::test::registry());
+    auto alone = haptic::build_engine(scene.for_device(i), haptic::test::registry());
     Rig one = Rig::of(*alone);
     const auto single = run_fast(one, 2.0);
     REQUIRE(single->rows() == both->rows());
@@ -89,7 +90,7 @@ TEST_CASE("two devices on one box give, tick by tick, the forces of two one-devi
 }
 
 TEST_CASE("each handle settles where its 1 N push meets the 0.8 N/mm box", "[rig]") {
-  auto rig = Rig::from_scene(two_hands(), haptic::test::registry());
+  auto rig = build_rig(two_hands(), haptic::test::registry());
   const auto log = run_fast(*rig, 2.0);
   const std::size_t last = log->rows() - 1;
   // Static balance: k e = F, e = 1 N / 800 N/m = 1.25 mm, within one encoder count (0.03 mm).
@@ -103,7 +104,7 @@ TEST_CASE("each handle settles where its 1 N push meets the 0.8 N/mm box", "[rig
 }
 
 TEST_CASE("a rig's log has time once and every device's columns under its name", "[rig]") {
-  auto rig = Rig::from_scene(two_hands(), haptic::test::registry());
+  auto rig = build_rig(two_hands(), haptic::test::registry());
   const auto columns = rig->record_columns();
   const auto own = rig->engine(0).record_columns();
   REQUIRE(columns.size() == 1 + (own.size() - 1) + (rig->engine(1).record_columns().size() - 1));
@@ -114,12 +115,12 @@ TEST_CASE("a rig's log has time once and every device's columns under its name",
                    rig->engine(1).stabilizer().signal_names().front()) == 1);
 
   const Scene flat = haptic::load_scene(haptic::test::scene_path("flat_wall.json"));
-  auto single = Rig::from_scene(flat, haptic::test::registry());
+  auto single = build_rig(flat, haptic::test::registry());
   CHECK(single->record_columns() == single->engine(0).record_columns());
 }
 
 TEST_CASE("a rig's tick and its log row do not allocate", "[rig][alloc]") {
-  auto rig = Rig::from_scene(two_hands(), haptic::test::registry());
+  auto rig = build_rig(two_hands(), haptic::test::registry());
   std::vector<double> row(rig->record_columns().size());
   rig->start();
   haptic::test::AllocationScope scope;
@@ -133,7 +134,7 @@ TEST_CASE("a rig's tick and its log row do not allocate", "[rig][alloc]") {
 }
 
 TEST_CASE("a fault on one device stops every device of the rig with zero force", "[rig][fault]") {
-  auto rig = Rig::from_scene(two_hands(), haptic::test::registry());
+  auto rig = build_rig(two_hands(), haptic::test::registry());
   rig->start();
   for (int i = 0; i < 1500; ++i) {
     REQUIRE(rig->tick(1e-3));
@@ -159,8 +160,9 @@ TEST_CASE("devices take the scene's stabilizer, operator and seed unless they na
   CHECK(scene.devices[1].seed == 40);
   CHECK(scene.devices[1].stabilizer.plugin == "none");
   CHECK(scene.for_device(1).seed == 40);
-  CHECK(scene.for_device(1).devices.empty());
-  CHECK(scene.device.plugin == "simulated");  // the first device's, for one-device readers
+  REQUIRE(scene.for_device(1).devices.size() == 1);
+  CHECK(scene.for_device(1).devices[0].name == "b");
+  CHECK(scene.devices[0].device.plugin == "simulated");  // the first device's, for one-device readers
 
   json no_seed = two_device_doc();
   no_seed["devices"][1].erase("seed");
@@ -206,21 +208,15 @@ TEST_CASE("a scene's devices are refused with the JSON path when malformed", "[r
   CHECK_THAT(scene_error(unknown), Catch::StartsWith("rig.json: devices.0.stabiliser: unknown key for a device of the scene"));
 }
 
-TEST_CASE("an Engine refuses a scene of several devices and says what drives it", "[rig][errors]") {
+TEST_CASE("an Engine is built for one device of a scene, and a rig for all", "[rig][errors]") {
   const Scene scene = two_hands();
-  try {
-    haptic::Engine::from_scene(scene, haptic::test::registry());
-    FAIL("no error");
-  } catch (const haptic::SceneError& e) {
-    CHECK_THAT(e.what(), Catch::EndsWith("devices: the scene has 2 devices (left, right); an Engine drives one: "
-                                         "build a haptic::Rig, or take one with Scene::for_device()"));
-  }
+  CHECK_THROWS_WITH(haptic::build_engine(scene, haptic::test::registry(), 2),
+                    Catch::EndsWith("devices: no device 2 (the scene has 2)"));
+  CHECK(haptic::build_engine(scene, haptic::test::registry(), 1)->device().info().model ==
+        build_rig(scene, haptic::test::registry())->engine(1).device().info().model);
   CHECK_THROWS_WITH(scene.for_device(2), Catch::EndsWith("devices: no device 2 (the scene has 2)"));
 
-  auto rig = Rig::from_scene(scene, haptic::test::registry());
-  haptic::ServoChannel channel;
-  haptic::RunOptions o;
-  o.duration_s = 0.01;
-  o.channel = &channel;
-  CHECK_THROWS_WITH(haptic::run(*rig, o), "servo loop: a ServoChannel drives one engine; this rig has 2 devices");
+  auto rig = build_rig(scene, haptic::test::registry());
+  haptic::Simulator sim(*rig);
+  CHECK_THROWS_WITH(sim.channel(), "servo loop: a ServoChannel drives one engine; this rig has 2 devices");
 }

@@ -247,9 +247,9 @@ TEST_CASE("a complete scene resolves to SI", "[scene]") {
   CHECK(scene.collision.plugin == "bullet");
   CHECK(scene.collision.config == json{{"margin", "0.1 mm"}});  // plugin keys stay as written
   CHECK(scene.collision.where == file.string() + ": collision");
-  CHECK(scene.stabilizer.plugin == "sfa");
-  CHECK(scene.stabilizer.config == json{{"kv", "0.8 N/mm"}});
-  CHECK(scene.operator_spec["type"] == "constant_push");
+  CHECK(scene.devices[0].stabilizer.plugin == "sfa");
+  CHECK(scene.devices[0].stabilizer.config == json{{"kv", "0.8 N/mm"}});
+  CHECK(scene.devices[0].operator_spec["type"] == "constant_push");
 
   REQUIRE(scene.objects.size() == 8);
   const auto& floor = scene.objects[0];
@@ -295,11 +295,11 @@ TEST_CASE("a complete scene resolves to SI", "[scene]") {
 TEST_CASE("the device profile merges under the scene's device section", "[scene][profile]") {
   const fs::path file = fixtures() / "complete.json";
   const haptic::Scene scene = haptic::load_scene(file);
-  CHECK(scene.device.plugin == "simulated");
-  CHECK(scene.device.where == file.string() + ": device");
+  CHECK(scene.devices[0].device.plugin == "simulated");
+  CHECK(scene.devices[0].device.where == file.string() + ": device");
   // Profile keys come in, the scene's damping wins, "profile" and the
   // documentation keys of both stay out of the plugin's configuration.
-  CHECK(scene.device.config == json{{"model", "loader test device"},
+  CHECK(scene.devices[0].device.config == json{{"model", "loader test device"},
                                     {"rate", "1 kHz"},
                                     {"damping", "0.5 N*s/m"},
                                     {"max_force", "8 N"},
@@ -324,8 +324,8 @@ TEST_CASE("find_device_profile searches $HAPTIC_DEVICE_PATH first", "[scene][pro
   const haptic::Scene scene = haptic::parse_scene(document, inline_file());
   ::unsetenv("HAPTIC_DEVICE_PATH");
   CHECK(found == env / "loader_device.json");
-  CHECK(scene.device.config["model"] == "from HAPTIC_DEVICE_PATH");
-  CHECK(scene.device.config["max_force"] == "8 N");  // the scene's own value still wins
+  CHECK(scene.devices[0].device.config["model"] == "from HAPTIC_DEVICE_PATH");
+  CHECK(scene.devices[0].device.config["max_force"] == "8 N");  // the scene's own value still wins
   CHECK_THROWS_AS(haptic::find_device_profile("loader_no_such_device", fixtures()), SceneError);
 }
 
@@ -337,7 +337,7 @@ TEST_CASE("defaults: duration, seed, name, no operator", "[scene]") {
   CHECK(scene.duration_s == 10.0);
   CHECK(scene.seed == 1);
   CHECK(scene.name == "inline");  // the file's stem
-  CHECK(scene.operator_spec.is_null());
+  CHECK(scene.devices[0].operator_spec.is_null());
   CHECK(scene.plugin_paths.empty());
   CHECK(scene.objects[0].position_m == Eigen::Vector3d::Zero());
 
@@ -359,8 +359,8 @@ TEST_CASE("mesh scale takes a number or the length of one file unit", "[scene]")
 TEST_CASE("an override of device.profile to null drops the profile", "[scene][override]") {
   const std::vector<std::string> overrides{"device.profile=null"};
   const haptic::Scene scene = haptic::load_scene(fixtures() / "complete.json", overrides);
-  CHECK_FALSE(scene.device.config.contains("model"));
-  CHECK(scene.device.config == json{{"damping", "0.5 N*s/m"}});
+  CHECK_FALSE(scene.devices[0].device.config.contains("model"));
+  CHECK(scene.devices[0].device.config == json{{"damping", "0.5 N*s/m"}});
 }
 
 TEST_CASE("overrides set numbers, unit strings and array elements", "[scene][override]") {
@@ -376,10 +376,10 @@ TEST_CASE("overrides set numbers, unit strings and array elements", "[scene][ove
       "device.model=x=y",                          // only the first '=' separates
   };
   const haptic::Scene scene = haptic::parse_scene(document, inline_file(), overrides);
-  CHECK(scene.device.config["damping"] == 1.0);
-  CHECK(scene.device.config["max_force"] == "8 N");
-  CHECK(scene.device.config["model"] == "x=y");
-  CHECK(scene.stabilizer.config["kv"] == "0.8 N/mm");
+  CHECK(scene.devices[0].device.config["damping"] == 1.0);
+  CHECK(scene.devices[0].device.config["max_force"] == "8 N");
+  CHECK(scene.devices[0].device.config["model"] == "x=y");
+  CHECK(scene.devices[0].stabilizer.config["kv"] == "0.8 N/mm");
   CHECK(scene.objects[0].material.stiffness_N_per_m == Approx(5000.0));
   CHECK(scene.objects[0].normal.isApprox(Eigen::Vector3d::UnitX()));
   CHECK(scene.duration_s == 2.5);
@@ -393,8 +393,8 @@ TEST_CASE("an override of device.profile picks the profile before the merge", "[
   const std::string profile = (profiles() / "loader_device.json").string();
   const std::vector<std::string> overrides{"device.damping=3", "device.profile=" + profile};
   const haptic::Scene scene = haptic::parse_scene(document, inline_file(), overrides);
-  CHECK(scene.device.config["model"] == "loader test device");
-  CHECK(scene.device.config["damping"] == 3);
+  CHECK(scene.devices[0].device.config["model"] == "loader test device");
+  CHECK(scene.devices[0].device.config["damping"] == 3);
 }
 
 TEST_CASE("apply_override edits a document in place", "[scene][override]") {

@@ -3,8 +3,9 @@
 // stops with zero force and a message that names the device.
 #include <catch2/catch.hpp>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -16,13 +17,13 @@ struct Outcome {
 Outcome run_flat_wall(std::vector<std::string> overrides, bool realtime, double duration_s,
                       std::size_t max_overruns = 10) {
   const auto scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"), overrides);
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
   haptic::RunOptions options;
   options.duration_s = duration_s;
   options.realtime = realtime;
   options.max_consecutive_overruns = max_overruns;
   Outcome out{haptic::run(*engine, options), 0.0};
-  engine->device().advance(1e-3);  // one more sample: what force does the device hold now?
+  engine->device().simulation()->advance(1e-3);  // one more sample: what force does the device hold now?
   const auto& names = engine->device().signal_names();
   std::vector<double> values(names.size());
   engine->device().read_signals(values);

@@ -7,7 +7,7 @@
 
 #include "alloc_counter.hpp"
 #include "fakes.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 
 using namespace haptic;
 using haptic::test::FloorCollision;
@@ -21,13 +21,12 @@ TEST_CASE("commands from another thread reach the running servo loop", "[servo][
   eo.swap_blend_s = 0.01;
   Engine engine(std::move(device), std::make_unique<FloorCollision>(500.0),
                 std::make_unique<SpringStabilizer>(), eo);
-  ServoChannel channel;
+  Simulator sim(engine);
+  ServoChannel& channel = sim.channel();
   RunOptions o;
   o.duration_s = 3.0;
   o.realtime = true;
-  o.channel = &channel;
-  Recorder recorder(engine.record_columns(), 4000);
-  o.recorder = &recorder;
+  const Recorder& recorder = sim.record(4000);
 
   std::thread application([&] {
     auto wait_for = [&](double t) {
@@ -55,7 +54,7 @@ TEST_CASE("commands from another thread reach the running servo loop", "[servo][
     CHECK(sequence <= static_cast<std::uint64_t>(now_s * 1000.0) + 2);
     channel.request_stop();
   });
-  const RunReport report = run(engine, o);
+  const RunReport report = sim.run(o);
   application.join();
   CHECK(report.stop_reason == "emergency stop: stop requested (signal or application)");
   CHECK(report.ticks < 1000);
@@ -78,20 +77,17 @@ TEST_CASE("commands from another thread reach the running servo loop", "[servo][
 TEST_CASE("applying commands and publishing do not allocate on the servo thread", "[servo][channel][allocation]") {
   Engine engine(std::make_unique<ScriptedDevice>(-0.001, 0.0), std::make_unique<FloorCollision>(500.0),
                 std::make_unique<SpringStabilizer>());
-  ServoChannel channel;
-  engine.start();
+  Simulator sim(engine);
+  ServoChannel& channel = sim.channel();
+  sim.start();
   auto next = std::make_unique<SpringStabilizer>(3.0);  // built off the servo thread
   REQUIRE(channel.request_swap(std::move(next)));
   Material m;
   m.stiffness_N_per_m = 800;
   REQUIRE(channel.request_material(0, m));
   haptic::test::AllocationScope scope;
-  for (int i = 0; i < 200; ++i) {
-    channel.apply(engine);
-    REQUIRE(engine.tick(1e-3));
-    engine.device().advance(1e-3);
-    channel.publish(engine);
-  }
+  // Each step applies the commands, ticks, publishes and advances the device.
+  for (int i = 0; i < 200; ++i) REQUIRE(sim.step(1e-3));
   CHECK(scope.allocations() == 0);
   CHECK(channel.latest().applied_force_N.y() == Approx(3.0 * 800 * 0.001));
 }
@@ -102,15 +98,10 @@ TEST_CASE("a snapshot carries the contacts, the signals and the stabilizer's lab
   eo.swap_blend_s = 0.01;  // 10 ticks
   Engine engine(std::make_unique<ScriptedDevice>(-0.002, 0.0), std::make_unique<FloorCollision>(500.0),
                 std::make_unique<SpringStabilizer>(), eo);
-  ServoChannel channel;
+  Simulator sim(engine);
+  ServoChannel& channel = sim.channel();
   channel.set_label("spring");
-  engine.start();
-  auto step = [&] {
-    channel.apply(engine);
-    REQUIRE(engine.tick(1e-3));
-    engine.device().advance(1e-3);
-    channel.publish(engine);
-  };
+  auto step = [&] { REQUIRE(sim.step(1e-3)); };
   step();
   ServoSnapshot s = channel.snapshot();
   CHECK(s.stabilizer == "spring");
@@ -154,12 +145,10 @@ TEST_CASE("a material change with its old value is ramped over the blend time, n
   eo.swap_blend_s = 0.01;  // 10 ticks at 1 kHz
   Engine engine(std::make_unique<ScriptedDevice>(-0.002, 0.0), std::make_unique<FloorCollision>(500.0),
                 std::make_unique<SpringStabilizer>(), eo);
-  ServoChannel channel;
-  engine.start();
+  Simulator sim(engine);
+  ServoChannel& channel = sim.channel();
   auto step = [&] {
-    channel.apply(engine);
-    REQUIRE(engine.tick(1e-3));
-    engine.device().advance(1e-3);
+    REQUIRE(sim.step(1e-3));
     return engine.last().applied_force_N.y();
   };
   CHECK(step() == Approx(1.0));  // 500 N/m * 2 mm

@@ -6,7 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "fakes.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/own_scheduler.hpp"
+#include "haptic/simulator.hpp"
 
 using namespace haptic;
 using haptic::test::FloorCollision;
@@ -30,11 +31,11 @@ Rig rig(double y0 = -0.001, double vy = 0.0) {
 
 TEST_CASE("a fast run ticks duration times rate and logs every tick", "[servo]") {
   auto r = rig(0.001, -0.01);
-  Recorder recorder(r.engine->record_columns(), 1000);
+  Simulator sim(*r.engine);
+  const Recorder& recorder = sim.record(1000);
   RunOptions o;
   o.duration_s = 0.25;
-  o.recorder = &recorder;
-  const RunReport report = run(*r.engine, o);
+  const RunReport report = sim.run(o);
   CHECK(report.ticks == 250);
   CHECK(recorder.rows() == 250);
   CHECK(report.simulated_s == Approx(0.25));
@@ -47,12 +48,12 @@ TEST_CASE("a fast run ticks duration times rate and logs every tick", "[servo]")
 
 TEST_CASE("a repeating run resets the engine every period of the scene and replays it exactly", "[servo]") {
   auto r = rig(0.001, -0.02);  // from 1 mm above the floor, down at 20 mm/s
-  Recorder recorder(r.engine->record_columns(), 1000);
+  Simulator sim(*r.engine);
+  const Recorder& recorder = sim.record(1000);
   RunOptions o;
   o.duration_s = 0.25;
   o.repeat_every_s = 0.1;
-  o.recorder = &recorder;
-  const RunReport report = run(*r.engine, o);
+  const RunReport report = sim.run(o);
   REQUIRE(report.ticks == 250);
   REQUIRE(report.stop_reason.empty());
   // Rows 100-199 and 200-249 are rows 0-99 again, every column, bit for bit.
@@ -129,15 +130,12 @@ TEST_CASE("a stuck device stops the run with zero force", "[servo][fault]") {
   auto r = rig();
   RunOptions o;
   o.duration_s = 1.0;
-  r.engine->start();
-  for (int i = 0; i < 10; ++i) {
-    REQUIRE(r.engine->tick(1e-3));
-    r.device->advance(1e-3);
-  }
-  r.device->freeze_time = true;
-  const RunReport report = run(*r.engine, o);
+  Simulator sim(*r.engine);
+  for (int i = 0; i < 10; ++i) REQUIRE(sim.step(1e-3));
+  r.device->freeze_time = true;  // from the next step's advance on
+  const RunReport report = sim.run(o);
   CHECK(report.stop_reason == "device: stuck: its time stamp has not advanced for 100 ticks");
-  CHECK(report.ticks == 100);  // one more fresh sample, then 100 frozen ones
+  CHECK(report.ticks == 99);  // 99 frozen samples pass, the 100th stops the run
   CHECK(r.device->last_force.isZero());
 }
 
@@ -172,7 +170,7 @@ TEST_CASE("a stop request (SIGINT, SIGTERM, the application) zeroes the force", 
 
 namespace {
 // A device whose vendor library runs the servo thread.
-class SchedulingDevice final : public Device {
+class SchedulingDevice final : public Device, public OwnScheduler {
  public:
   SchedulingDevice() { info_.rate_hz = 1000; info_.max_force_N = 5; }
   const DeviceInfo& info() const override { return info_; }
@@ -186,7 +184,7 @@ class SchedulingDevice final : public Device {
     return true;
   }
   bool write(const Eigen::Vector3d& f) override { last = f; return true; }
-  bool has_own_scheduler() const override { return true; }
+  OwnScheduler* own_scheduler() noexcept override { return this; }
   void start_scheduler(ServoCallback tick, void* user) override {
     thread_ = std::thread([=, this] {
       while (!stop_ && tick(user)) std::this_thread::sleep_for(std::chrono::microseconds(200));

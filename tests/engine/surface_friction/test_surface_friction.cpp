@@ -10,10 +10,11 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "haptic/surface_friction.hpp"
 #include "test_paths.hpp"
 
@@ -150,12 +151,12 @@ TEST_CASE("sliding on a floor: friction opposes the motion with mu times the nor
   for (const double mu : {0.5, 0.0}) {
     const std::vector<std::string> overrides = {"objects.0.material.friction=" + std::to_string(mu)};
     const Scene scene = load_scene(test::source_dir() / "tests/fixtures/scenes/friction/slide.json", overrides);
-    auto engine = Engine::from_scene(scene, test::registry());
-    Recorder rec(engine->record_columns(), 2100);
+    auto engine = build_engine(scene, test::registry());
+    Simulator sim(*engine);
+    const Recorder& rec = sim.record(2100);
     RunOptions options;
     options.duration_s = scene.duration_s;
-    options.recorder = &rec;
-    const RunReport report = run(*engine, options);
+    const RunReport report = sim.run(options);
     REQUIRE(report.stop_reason.empty());
     const auto t = rec.series("time_s"), x = rec.series("x_m"), e = rec.series("penetration_m");
     const auto fx = rec.series("fx_cmd_N"), fy = rec.series("fy_cmd_N");
@@ -181,14 +182,14 @@ TEST_CASE("sliding on a floor: friction opposes the motion with mu times the nor
 
 TEST_CASE("reset replays a run with friction exactly: the stick points are state", "[friction][end_to_end]") {
   const Scene scene = load_scene(test::source_dir() / "tests/fixtures/scenes/friction/slide.json");
-  auto engine = Engine::from_scene(scene, test::registry());
+  auto engine = build_engine(scene, test::registry());
   engine->start();
   const auto slide = [&] {
     std::vector<double> fx;
     for (int i = 0; i < 1500; ++i) {
       REQUIRE(engine->tick(1e-3));
       fx.push_back(engine->last().commanded_force_N.x());
-      engine->device().advance(1e-3);
+      engine->device().simulation()->advance(1e-3);
     }
     return fx;
   };
@@ -202,13 +203,13 @@ TEST_CASE("reset replays a run with friction exactly: the stick points are state
 
 TEST_CASE("a hand held against friction sticks without a limit cycle", "[friction][end_to_end]") {
   const Scene scene = load_scene(test::source_dir() / "tests/fixtures/scenes/friction/hold.json");
-  auto engine = Engine::from_scene(scene, test::registry());
+  auto engine = build_engine(scene, test::registry());
   const double q = engine->device().info().encoder_resolution_m;
-  Recorder rec(engine->record_columns(), 2600);
+  Simulator sim(*engine);
+  const Recorder& rec = sim.record(2600);
   RunOptions options;
   options.duration_s = scene.duration_s;
-  options.recorder = &rec;
-  REQUIRE(run(*engine, options).stop_reason.empty());
+  REQUIRE(sim.run(options).stop_reason.empty());
   const auto t = rec.series("time_s"), x = rec.series("x_m"), fx = rec.series("fx_cmd_N");
   const auto fy = rec.series("fy_cmd_N"), contact = rec.series("contact");
   double x_lo = INFINITY, x_hi = -INFINITY, fx_lo = INFINITY, fx_hi = -INFINITY;

@@ -29,7 +29,7 @@ constexpr std::array kKeys{
 };
 
 haptic::Config validate(const json& section) {
-  return haptic::validate_config(section, kKeys.data(), kKeys.size(), "s.json: stabilizer", "test");
+  return haptic::validate_config(section, kKeys.data(), kKeys.size(), "s.json: stabilizer", "plugin \"test\"");
 }
 
 std::string scene_error(const json& section) {
@@ -76,26 +76,32 @@ TEST_CASE("validate_config takes given values and auto", "[config]") {
 
 TEST_CASE("validate_config refuses bad sections with exact messages", "[config][errors]") {
   CHECK(scene_error({{"max_force", 1}, {"kvv", 1}}) ==
-        "s.json: stabilizer.kvv: unknown key for plugin \"test\" (known keys: kv, rate, damping, "
-        "offset, window, verbose, mode, label, script, max_force)");
+        "s.json: stabilizer.kvv: unknown key for plugin \"test\"; did you mean \"kv\"? (known keys: kv, rate, "
+        "damping, offset, window, verbose, mode, label, script, max_force)");
+  // Case and '-' for '_' are no spelling difference; a short name gets one edit at most.
+  CHECK_THAT(scene_error({{"max_force", 1}, {"Max-Force", 1}}), Catch::Contains("did you mean \"max_force\"?"));
+  CHECK_THAT(scene_error({{"max_force", 1}, {"xy", 1}}), !Catch::Contains("did you mean"));
   CHECK(scene_error(json::object()) ==
         "s.json: stabilizer.max_force: required key is missing (peak force)");
   CHECK(scene_error({{"max_force", 1}, {"rate", "0 Hz"}}) ==
-        "s.json: stabilizer.rate: out of range: must be between 1 Hz and 100000 Hz, found 0 Hz");
+        "s.json: stabilizer.rate: expected a frequency (Hz) between 1 Hz and 100000 Hz, found \"0 Hz\"");
   CHECK(scene_error({{"max_force", 1}, {"damping", -1}}) ==
-        "s.json: stabilizer.damping: out of range: must be at least 0 N*s/m, found -1 N*s/m");
+        "s.json: stabilizer.damping: expected a damping (N*s/m) >= 0, found -1");
   CHECK(scene_error({{"max_force", 1}, {"window", 0}}) ==
-        "s.json: stabilizer.window: out of range: must be between 1 and 64, found 0");
+        "s.json: stabilizer.window: expected an integer between 1 and 64, found 0");
   CHECK(scene_error({{"max_force", 1}, {"window", 2.5}}) ==
-        "s.json: stabilizer.window: expected an integer, found number 2.5");
+        "s.json: stabilizer.window: expected an integer between 1 and 64, found 2.5");
   CHECK(scene_error({{"max_force", 1}, {"mode", "sometimes"}}) ==
-        "s.json: stabilizer.mode: expected one of literal,every_sample, found \"sometimes\"");
+        "s.json: stabilizer.mode: expected one of literal, every_sample, found \"sometimes\"");
+  CHECK(scene_error({{"max_force", 1}, {"mode", "every-sample"}}) ==
+        "s.json: stabilizer.mode: expected one of literal, every_sample, found \"every-sample\"; did you mean "
+        "\"every_sample\"?");
   CHECK(scene_error({{"max_force", 1}, {"verbose", "yes"}}) ==
-        "s.json: stabilizer.verbose: expected true or false, found the string \"yes\"");
+        "s.json: stabilizer.verbose: expected true or false, found \"yes\"");
   CHECK(scene_error({{"max_force", 1}, {"kv", "5 mm"}}) ==
         "s.json: stabilizer.kv: expected a stiffness (N/m), found \"5 mm\" (a length (m))");
   CHECK(scene_error({{"max_force", 1}, {"offset", {0, 0}}}) ==
-        "s.json: stabilizer.offset: expected an array of 3 values in m, found array [0,0]");
+        "s.json: stabilizer.offset: expected an array of 3 lengths (m), found an array [0,0]");
   CHECK(scene_error({{"max_force", 1}, {"offset", {0, "1 N", 0}}}) ==
         "s.json: stabilizer.offset.1: expected a length (m), found \"1 N\" (a force (N))");
   // "auto" only where the key says the plugin derives a value.
@@ -103,6 +109,6 @@ TEST_CASE("validate_config refuses bad sections with exact messages", "[config][
         "s.json: stabilizer.max_force: \"auto\" is not allowed for this key (it has no derived "
         "value; peak force)");
   CHECK(scene_error({{"max_force", 1}, {"mode", "auto"}}) ==
-        "s.json: stabilizer.mode: expected one of literal,every_sample, found \"auto\"");
-  CHECK(scene_error(json::array()) == "s.json: stabilizer: expected an object, found array []");
+        "s.json: stabilizer.mode: expected one of literal, every_sample, found \"auto\"");
+  CHECK(scene_error(json::array()) == "s.json: stabilizer: expected an object, found an array []");
 }

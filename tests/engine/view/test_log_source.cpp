@@ -5,10 +5,11 @@
 
 #include <fstream>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/rig.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "haptic/view/log_source.hpp"
 #include "haptic/view/view_server.hpp"
 #include "test_paths.hpp"
@@ -23,12 +24,13 @@ std::filesystem::path temp_file(const std::string& name) { return std::filesyste
 
 // A fast run of a scene, recorded to a CSV as `haptic run --record` writes it.
 std::unique_ptr<haptic::Recorder> record(const haptic::Scene& scene, const std::filesystem::path& csv) {
-  auto rig = haptic::Rig::from_scene(scene, haptic::test::registry());
-  auto recorder = std::make_unique<haptic::Recorder>(rig->record_columns(), 4000);
+  auto rig = haptic::build_rig(scene, haptic::test::registry());
+  haptic::Simulator sim(*rig);
+  sim.record(4000);
   haptic::RunOptions o;
   o.duration_s = scene.duration_s;
-  o.recorder = recorder.get();
-  REQUIRE(haptic::run(*rig, o).stop_reason.empty());
+  REQUIRE(sim.run(o).stop_reason.empty());
+  auto recorder = sim.take_recorder();
   recorder->write_csv(csv);
   return recorder;
 }

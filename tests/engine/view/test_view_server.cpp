@@ -8,8 +8,9 @@
 #include <fstream>
 #include <thread>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "haptic/view/live_source.hpp"
 #include "haptic/view/view_server.hpp"
 #include "test_paths.hpp"
@@ -33,8 +34,9 @@ std::filesystem::path test_assets() {
 struct LiveRun {
   // One long repetition: the hand settles on the floor once and stays.
   haptic::Scene scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"), std::vector<std::string>{"duration=60 s"});
-  std::unique_ptr<haptic::Engine> engine = haptic::Engine::from_scene(scene, haptic::test::registry());
-  haptic::ServoChannel channel;
+  std::unique_ptr<haptic::Engine> engine = haptic::build_engine(scene, haptic::test::registry());
+  haptic::Simulator sim{*engine};
+  haptic::ServoChannel& channel = sim.channel();
   std::unique_ptr<haptic::view::LiveSource> source;
   std::unique_ptr<haptic::view::ViewServer> server;
   haptic::RunReport report;
@@ -50,10 +52,9 @@ struct LiveRun {
       haptic::RunOptions o;
       o.duration_s = 60.0;
       o.realtime = true;
-      o.channel = &channel;
       o.repeat_every_s = scene.duration_s;
       o.repeat_seed = scene.seed;
-      report = haptic::run(*engine, o);
+      report = sim.run(o);
       source->finish(report.stop_reason);
       ended = true;
     });

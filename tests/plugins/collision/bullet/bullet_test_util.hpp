@@ -13,7 +13,7 @@ namespace haptic::test::bullet {
 inline std::unique_ptr<plugins::bullet::GodObjectBackend> make(std::vector<SceneObject> objects,
                                                                nlohmann::json config = nlohmann::json::object()) {
   const auto* d = plugins::bullet::descriptor();
-  const Config c = validate_config(config, d->keys, d->key_count, "test: collision", "bullet");
+  const Config c = validate_config(config, d->keys, d->key_count, "test: collision", "plugin \"bullet\"");
   return plugins::bullet::make_backend(objects, c, "test: collision");
 }
 

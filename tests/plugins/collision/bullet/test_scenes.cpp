@@ -7,6 +7,7 @@
 #include <iostream>
 #include <vector>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/scene.hpp"
 #include "test_paths.hpp"
@@ -22,7 +23,7 @@ struct Run {
 
 Run run_scene(const std::string& file, double seconds = 0.0) {
   const Scene scene = load_scene(haptic::test::scene_path(file));
-  auto engine = Engine::from_scene(scene, haptic::test::registry());
+  auto engine = build_engine(scene, haptic::test::registry());
   const double period = 1.0 / engine->device().info().rate_hz;
   const auto n = std::size_t(std::llround((seconds > 0 ? seconds : scene.duration_s) / period));
   Run run;
@@ -31,7 +32,7 @@ Run run_scene(const std::string& file, double seconds = 0.0) {
     REQUIRE(engine->tick(period));
     run.ticks.push_back(engine->last());
     run.first_contact.push_back(engine->contacts().empty() ? Contact{} : engine->contacts()[0]);
-    engine->device().advance(period);
+    engine->device().simulation()->advance(period);
   }
   engine->stop();
   return run;

@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 // Last: it #defines the DHD names.
 #include "forcedimension_test_support.hpp"
@@ -30,8 +31,6 @@ PluginContext device_context(const Scene& scene) {
   c.scene_dir = scene.directory();
   c.seed = scene.seed;
   c.objects = scene.objects;
-  c.operator_spec = &scene.operator_spec;
-  c.operator_where = scene.file.string() + ": operator";
   return c;
 }
 
@@ -41,15 +40,15 @@ struct Run {
 };
 
 Run run_scene(const Scene& scene, bool realtime) {
-  auto engine = Engine::from_scene(scene, haptic::test::registry());
+  auto engine = build_engine(scene, haptic::test::registry());
   const double rate = engine->device().info().rate_hz;
-  Recorder recorder(engine->record_columns(), static_cast<std::size_t>(kDuration_s * rate) + 16);
+  Simulator sim(*engine);
+  const Recorder& recorder = sim.record(static_cast<std::size_t>(kDuration_s * rate) + 16);
   RunOptions options;
   options.duration_s = kDuration_s;
-  options.recorder = &recorder;
   options.realtime = realtime;
   Run r;
-  r.report = run(*engine, options);
+  r.report = sim.run(options);
   r.y_m = recorder.series("y_m");
   r.fy_N = recorder.series("fy_N");
   return r;
@@ -63,15 +62,16 @@ TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 
           "[forcedimension][flat_wall]") {
   const Scene simulated = load_scene(haptic::test::scene_path("flat_wall.json"));
   const Scene fd = load_scene(haptic::test::scene_path("flat_wall.json"), kOverrides);
-  REQUIRE(simulated.device.plugin == "simulated");
-  REQUIRE(fd.device.plugin == "forcedimension");
+  REQUIRE(simulated.devices[0].device.plugin == "simulated");
+  REQUIRE(fd.devices[0].device.plugin == "forcedimension");
 
   const Run reference = run_scene(simulated, false);
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
   const auto env = use_standin();
-  auto handle = haptic::test::registry().create_device(simulated.device, device_context(simulated));
+  auto handle = haptic::test::registry().create_device(simulated.devices[0].device, device_context(simulated));
+  handle->simulation()->set_operator(simulated.devices[0].operator_spec, simulated.devices[0].operator_where);
   handle->open();
   handle->enable_forces();
   s.standin_attach_device(handle.get(), 1.0 / handle->info().rate_hz);

@@ -28,7 +28,7 @@ TEST_CASE("forcedimension: the plugin loads through the registry by name", "[for
   PluginContext context;
   auto device = haptic::test::registry().create_device(section, context);
   REQUIRE(device);
-  CHECK_FALSE(device->has_own_scheduler());  // the engine's loop drives it
+  CHECK(device->own_scheduler() == nullptr);  // the engine's loop drives it
   device->open();
   CHECK(s.standin_device_open(0) == 1);
   CHECK(device->info().model == "omega.3");

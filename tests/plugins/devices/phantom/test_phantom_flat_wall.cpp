@@ -9,11 +9,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 // Last: it #defines the HD names.
 #include "phantom_test_support.hpp"
@@ -31,8 +32,6 @@ PluginContext device_context(const Scene& scene) {
   c.scene_dir = scene.directory();
   c.seed = scene.seed;
   c.objects = scene.objects;
-  c.operator_spec = &scene.operator_spec;
-  c.operator_where = scene.file.string() + ": operator";
   return c;
 }
 
@@ -42,14 +41,14 @@ struct Run {
 };
 
 Run run_scene(const Scene& scene) {
-  auto engine = Engine::from_scene(scene, haptic::test::registry());
+  auto engine = build_engine(scene, haptic::test::registry());
   const double rate = engine->device().info().rate_hz;
-  Recorder recorder(engine->record_columns(), static_cast<std::size_t>(kDuration_s * rate) + 16);
+  Simulator sim(*engine);
+  const Recorder& recorder = sim.record(static_cast<std::size_t>(kDuration_s * rate) + 16);
   RunOptions options;
   options.duration_s = kDuration_s;
-  options.recorder = &recorder;
   Run r;
-  r.report = run(*engine, options);
+  r.report = sim.run(options);
   r.y_m = recorder.series("y_m");
   r.fy_N = recorder.series("fy_N");
   return r;
@@ -62,15 +61,16 @@ TEST_CASE("phantom: flat wall on the stand-in matches simulated within 1 um and 
   const Scene simulated = load_scene(haptic::test::scene_path("flat_wall.json"));
   const std::vector<std::string> overrides{"device.plugin=phantom"};
   const Scene phantom = load_scene(haptic::test::scene_path("flat_wall.json"), overrides);
-  REQUIRE(simulated.device.plugin == "simulated");
-  REQUIRE(phantom.device.plugin == "phantom");
+  REQUIRE(simulated.devices[0].device.plugin == "simulated");
+  REQUIRE(phantom.devices[0].device.plugin == "phantom");
 
   const Run reference = run_scene(simulated);
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
   const auto env = use_standin();
-  auto tip = haptic::test::registry().create_device(simulated.device, device_context(simulated));
+  auto tip = haptic::test::registry().create_device(simulated.devices[0].device, device_context(simulated));
+  tip->simulation()->set_operator(simulated.devices[0].operator_spec, simulated.devices[0].operator_where);
   tip->open();
   tip->enable_forces();
   s.standin_attach_device(tip.get());

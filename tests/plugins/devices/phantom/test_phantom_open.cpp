@@ -32,7 +32,7 @@ TEST_CASE("phantom: the plugin loads through the registry by name", "[phantom]")
   PluginContext context;
   auto device = haptic::test::registry().create_device(section, context);
   REQUIRE(device);
-  CHECK(device->has_own_scheduler());
+  CHECK(device->own_scheduler() != nullptr);
   CHECK(device->info().max_force_N == Approx(6.0));
   device->open();
   CHECK(s.standin_device_open() == 1);

@@ -34,7 +34,7 @@ inline std::filesystem::path write_file(const std::filesystem::path& path, const
 inline Config validate_device(nlohmann::json section) {
   if (!section.contains("max_force")) section["max_force"] = "10 N";  // a required profile key
   const auto keys = device_keys(haptic::plugins::replay::plugin_keys());
-  return validate_config(section, keys.data(), keys.size(), "test.json: device", "replay");
+  return validate_config(section, keys.data(), keys.size(), "test.json: device", "plugin \"replay\"");
 }
 
 inline std::unique_ptr<ReplayDevice> make_device(const nlohmann::json& section,

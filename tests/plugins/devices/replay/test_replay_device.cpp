@@ -39,7 +39,7 @@ TEST_CASE("replay device: at 10x the log's rate, samples exactly at recorded ins
           "[replay][device]") {
   const auto file = write_100hz_log("interp", false);
   auto device = rp::make_device({{"file", file.string()}, {"rate", "1 kHz"}});
-  CHECK(device->is_simulated());
+  CHECK(device->simulation() != nullptr);
   const auto& log = device->log();
   const double T = 1.0 / device->info().rate_hz;
   std::vector<double> signals(device->signal_names().size());

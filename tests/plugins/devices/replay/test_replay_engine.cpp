@@ -9,10 +9,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "haptic/scene_builder.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "replay_helpers.hpp"
 #include "test_paths.hpp"
 
@@ -29,14 +30,14 @@ struct Run {
 
 // Runs `scene` as fast as possible for `duration_s`, recording every tick.
 Run run_scene(const haptic::Scene& scene, double duration_s) {
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
   const double rate = engine->device().info().rate_hz;
-  Run r{haptic::Recorder(engine->record_columns(), static_cast<std::size_t>(std::ceil(duration_s * rate)) + 1), {}};
+  haptic::Simulator sim(*engine);
+  sim.record(static_cast<std::size_t>(std::ceil(duration_s * rate)) + 1);
   haptic::RunOptions options;
   options.duration_s = duration_s;
-  options.recorder = &r.log;
-  r.report = haptic::run(*engine, options);
-  return r;
+  const haptic::RunReport report = sim.run(options);
+  return Run{*sim.take_recorder(), report};
 }
 
 // What `haptic run scenes/flat_wall.json --record FILE` writes, for `duration_s`.
@@ -125,16 +126,16 @@ TEST_CASE("replay engine: the same motion under two stabilizers gives each one's
 TEST_CASE("replay engine: the end of the log ends the run with zero force and a full log", "[replay][engine]") {
   const auto csv = record_flat_wall(rp::temp_dir("end") / "short.csv", 0.5);
   SECTION("a run longer than the log ends cleanly at the log's end") {
-    auto engine = haptic::Engine::from_scene(replay_scene(csv), haptic::test::registry());
-    haptic::Recorder log(engine->record_columns(), 2001);
+    auto engine = haptic::build_engine(replay_scene(csv), haptic::test::registry());
+    haptic::Simulator sim(*engine);
+    const haptic::Recorder& log = sim.record(2001);
     haptic::RunOptions options;
     options.duration_s = 2.0;
-    options.recorder = &log;
-    const auto report = haptic::run(*engine, options);
+    const auto report = sim.run(options);
     CHECK(report.ticks == 500);
     CHECK(log.rows() == 500);  // every sample was played and recorded
     CHECK(report.stop_reason.empty());  // the end of the input is not a fault
-    CHECK(engine->device().input_ended());
+    CHECK(engine->device().recorded_input()->input_ended());
     CHECK(engine->device().last_error() == "replay: " + csv.string() + " ended at t = 0.499 s (its last sample, line 501)");
     // The engine zeroed the force on the way out.
     std::vector<double> signals(engine->device().signal_names().size());

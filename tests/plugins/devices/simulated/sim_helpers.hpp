@@ -27,7 +27,7 @@ inline std::vector<ConfigKey> all_keys() { return device_keys(haptic::plugins::s
 
 inline Config validate_device(const nlohmann::json& section) {
   const auto keys = all_keys();
-  return validate_config(section, keys.data(), keys.size(), "test.json: device", "simulated");
+  return validate_config(section, keys.data(), keys.size(), "test.json: device", "plugin \"simulated\"");
 }
 
 inline std::unique_ptr<SimulatedDevice> make_device(const nlohmann::json& section,
@@ -37,9 +37,8 @@ inline std::unique_ptr<SimulatedDevice> make_device(const nlohmann::json& sectio
   PluginContext context;
   context.config = &config;
   context.seed = seed;
-  context.operator_spec = &op;
-  context.operator_where = "test.json: operator";
   auto device = haptic::plugins::simulated::make_simulated_device(context);
+  device->set_operator(op, "test.json: operator");
   device->open();
   device->enable_forces();
   return device;

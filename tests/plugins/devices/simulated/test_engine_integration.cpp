@@ -4,12 +4,13 @@
 
 #include <catch2/catch.hpp>
 
-#include "haptic/bench/simulation_speed.hpp"
-#include "haptic/bench/stability.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/bench/perf/simulation_speed.hpp"
+#include "haptic/bench/verdicts/stability.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -18,12 +19,12 @@ std::filesystem::path here() { return haptic::test::source_dir() / "tests/plugin
 
 TEST_CASE("engine: flat_wall's constant push settles on the floor at F/K", "[simulated][engine]") {
   const auto scene = haptic::load_scene(haptic::test::scene_path("flat_wall.json"));
-  auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
-  haptic::Recorder recorder(engine->record_columns(), 2000);
+  auto engine = haptic::build_engine(scene, haptic::test::registry());
+  haptic::Simulator sim(*engine);
+  const haptic::Recorder& recorder = sim.record(2000);
   haptic::RunOptions options;
   options.duration_s = 2.0;
-  options.recorder = &recorder;
-  const auto report = haptic::run(*engine, options);
+  const auto report = sim.run(options);
   CHECK(report.stop_reason.empty());
   // 1 N on 0.8 N/mm: 1.25 mm in, within an encoder count or two.
   const auto y = recorder.series("device.true_y_m");
@@ -41,13 +42,13 @@ TEST_CASE("engine: flat_wall's constant push settles on the floor at F/K", "[sim
 TEST_CASE("engine: the hand scene runs, is stable and replays bit-identically", "[simulated][engine]") {
   const auto scene = haptic::load_scene(here() / "scenes/flat_wall_hand.json");
   auto run = [&] {
-    auto engine = haptic::Engine::from_scene(scene, haptic::test::registry());
-    haptic::Recorder recorder(engine->record_columns(), 4000);
+    auto engine = haptic::build_engine(scene, haptic::test::registry());
+    haptic::Simulator sim(*engine);
+    sim.record(4000);
     haptic::RunOptions options;
     options.duration_s = 3.0;
-    options.recorder = &recorder;
-    haptic::run(*engine, options);
-    return recorder;
+    sim.run(options);
+    return *sim.take_recorder();
   };
   const auto a = run(), b = run();
   const auto ya = a.series("device.true_y_m"), yb = b.series("device.true_y_m");

@@ -211,7 +211,7 @@ TEST_CASE("operator: the section is validated with paths in messages", "[simulat
   CHECK_THAT(fails({{"force", {0, 0, 0}}}), Catch::Contains("operator.type"));
   CHECK_THAT(fails({{"type", "hand"}, {"mass", "3 N"}}), Catch::Contains("operator.mass"));
   CHECK_THAT(fails({{"type", "hand"}, {"coupling", "glue"}}), Catch::Contains("operator.coupling") &&
-                                                                  Catch::Contains("grip,rigid"));
+                                                                  Catch::Contains("grip, rigid"));
   CHECK_THAT(fails({{"type", "hand"}, {"script", {{{"type", "hold"}}}}}),
              Catch::Contains("operator.script.0.duration: required"));
   CHECK_THAT(fails({{"type", "hand"}, {"script", {{{"type", "hold"}, {"duration", "1 s"}}, {{"type", "jump"}}}}}),

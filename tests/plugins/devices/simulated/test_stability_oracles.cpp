@@ -7,7 +7,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "haptic/bench/stability.hpp"
+#include "haptic/bench/verdicts/stability.hpp"
 #include "sim_helpers.hpp"
 
 using namespace haptic::test::sim;

@@ -21,7 +21,7 @@ namespace {
 
 SfaParameters parameters(const nlohmann::json& section, const DeviceInfo& dev) {
   const Config c =
-      validate_config(section, extended_sfa_keys().data(), extended_sfa_keys().size(), "test.json: stabilizer", "extended_sfa");
+      validate_config(section, extended_sfa_keys().data(), extended_sfa_keys().size(), "test.json: stabilizer", "plugin \"extended_sfa\"");
   PluginContext ctx;
   ctx.config = &c;
   ctx.device = &dev;

@@ -21,7 +21,7 @@ using haptic::test::ScriptedWall;
 namespace {
 
 Config sfa_config(const nlohmann::json& section) {
-  return validate_config(section, sfa_keys().data(), sfa_keys().size(), "test.json: stabilizer", "sfa");
+  return validate_config(section, sfa_keys().data(), sfa_keys().size(), "test.json: stabilizer", "plugin \"sfa\"");
 }
 
 SfaParameters parameters(const nlohmann::json& section, const DeviceInfo& dev) {

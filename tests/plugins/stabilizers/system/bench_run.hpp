@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
 #include "test_paths.hpp"
 
 namespace haptic::test {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "haptic/bench/bench_runner.hpp"
-#include "haptic/bench/pressing_paths.hpp"
-#include "haptic/bench/rate_hardness.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/metrics/pressing_paths.hpp"
+#include "haptic/bench/metrics/rate_hardness.hpp"
 #include "bench_run.hpp"
 
 using namespace haptic;

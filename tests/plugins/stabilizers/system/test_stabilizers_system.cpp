@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "haptic/bench/stability.hpp"
+#include "haptic/scene_builder.hpp"
+#include "haptic/bench/verdicts/stability.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
-#include "haptic/servo_loop.hpp"
+#include "haptic/simulator.hpp"
 #include "test_paths.hpp"
 
 using namespace haptic;
@@ -37,13 +38,13 @@ struct Trace {
 Trace run_fixture(const std::string& fixture, std::vector<std::string> overrides) {
   const auto file = test::source_dir() / "tests/fixtures/scenes/stabilizers" / fixture;
   const Scene scene = load_scene(file, overrides);
-  auto engine = Engine::from_scene(scene, test::registry());
+  auto engine = build_engine(scene, test::registry());
   const std::size_t ticks = static_cast<std::size_t>(scene.duration_s * engine->device().info().rate_hz) + 16;
-  Recorder rec(engine->record_columns(), ticks);
+  Simulator sim(*engine);
+  const Recorder& rec = sim.record(ticks);
   RunOptions options;
   options.duration_s = scene.duration_s;
-  options.recorder = &rec;
-  const RunReport report = run(*engine, options);
+  const RunReport report = sim.run(options);
   INFO("stop reason: " << report.stop_reason);
   REQUIRE(report.stop_reason.empty());
   Trace tr;

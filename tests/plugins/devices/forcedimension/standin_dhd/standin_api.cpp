@@ -180,7 +180,7 @@ int dhdSetForce(double fx, double fy, double fz, char ID) {
     // DHD frame -> engine frame, then one period of the backend's physics
     // (a servo period is one force command while forces are on).
     s.backend->write(Eigen::Vector3d(d->output_N[1], d->output_N[2], d->output_N[0]));
-    s.backend->advance(s.backend_period_s);
+    if (haptic::Simulation* simulation = s.backend->simulation()) simulation->advance(s.backend_period_s);
   }
   standin::set_error(DHD_NO_ERROR);
   return d->saturated ? DHD_MOTOR_SATURATED : 0;

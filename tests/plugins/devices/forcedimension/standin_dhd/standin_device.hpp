@@ -9,6 +9,7 @@
 #include <string>
 
 #include "haptic/device.hpp"
+#include "haptic/simulation.hpp"
 #include "standin_dhd.h"
 
 namespace standin {

@@ -119,7 +119,7 @@ void StandinDevice::step(double dt_s) {
   if (backend) {
     // Once per tick, so a delay line in the backend sees one sample per period.
     backend->write(Eigen::Vector3d(output_N[0], output_N[1], output_N[2]));
-    backend->advance(dt_s);
+    if (haptic::Simulation* simulation = backend->simulation()) simulation->advance(dt_s);
     return;
   }
   if (frozen) return;

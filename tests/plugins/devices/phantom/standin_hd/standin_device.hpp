@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "haptic/device.hpp"
+#include "haptic/simulation.hpp"
 #include "standin_hd.h"
 
 namespace standin {

@@ -1,0 +1,30 @@
+#pragma once
+// The benchmark report: {"bench": {...matrix...}, "runs": [...]} (SI units),
+// merging shard reports into the report a single run gives, and the
+// side-by-side terminal table (N/mm and mm for people).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haptic/bench/runner/run_matrix.hpp"
+
+namespace haptic::bench {
+
+// `shard` is recorded only for a slice (merge removes it).
+nlohmann::json make_report(const std::vector<SceneMatrix>& matrix, std::size_t runs_total,
+                           std::vector<nlohmann::json> runs, std::optional<Shard> shard = std::nullopt);
+
+// Combines slices of one matrix. Throws Error when the slices come from
+// different matrices, a run appears twice, or runs are missing.
+nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports);
+
+// One table per scene: a row per stiffness and stabilizer (seeds combined:
+// "stable" as stable/total, the numbers as medians).
+std::string report_table(const nlohmann::json& report);
+
+// Reads a JSON file (throws Error naming the file).
+nlohmann::json read_json_file(const std::string& path);
+
+}  // namespace haptic::bench

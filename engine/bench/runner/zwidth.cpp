@@ -1,0 +1,222 @@
+#include "haptic/bench/runner/zwidth.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <thread>
+
+#include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/runner/cell_statistics.hpp"
+#include "haptic/bench/runner/parallel_for.hpp"
+#include "haptic/bench/report/plots.hpp"
+#include "haptic/bench/report/progress_bar.hpp"
+#include "haptic/bench/report/table.hpp"
+#include "haptic/units.hpp"
+
+namespace haptic::bench {
+
+std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry& registry, const ZWidthOptions& o) {
+  SharedRegistry shared{registry, {}};
+  std::vector<std::string> devices = o.devices;
+  if (devices.empty()) devices.push_back("");
+  struct Task {
+    std::size_t device;
+    std::string stabilizer;
+    double damping;
+  };
+  std::vector<Task> tasks;
+  for (std::size_t d = 0; d < devices.size(); ++d)
+    for (const auto& s : o.stabilizers)
+      for (double b : o.damping) tasks.push_back({d, s, b});
+  std::vector<Scene> bases;
+  for (const auto& d : devices) {
+    auto ov = o.overrides;
+    if (!d.empty()) ov.push_back("device.profile=" + d);
+    bases.push_back(load_scene(file, ov));
+  }
+  std::vector<ZWidthCell> cells(tasks.size());
+  ProgressBar progress(tasks.size(), "zwidth", o.progress);
+  parallel_for(tasks.size(), o.jobs, [&](std::size_t i) {
+      const Task& t = tasks[i];
+      Scene base = bases[t.device];
+      for (auto& obj : base.objects) obj.material.damping_N_s_per_m = t.damping;
+      ZWidthCell& c = cells[i];
+      c.stabilizer = t.stabilizer;
+      c.damping_N_s_per_m = t.damping;
+      // Stable for at least min_stable_fraction of the population at
+      // stiffness k? Samples 1 .. operators (all drawn, so every press is
+      // scaled to this device's continuous force); stops once too many fail.
+      const int allowed = o.operators - static_cast<int>(std::ceil(o.min_stable_fraction * o.operators - 1e-9));
+      std::vector<double> displayed;  // k_d of the population at the last stable K: K_max's in the end
+      std::string first_failure;      // of the last K evaluated
+      auto stable = [&](double k) {
+        int failed = 0;
+        first_failure.clear();
+        std::vector<double> kd;
+        for (int op = 1; op <= o.operators; ++op) {
+          RunSpec spec{0, 0, t.stabilizer, k, 0, op};
+          const Scene run_scene = scene_for_run(base, spec, o.settings, shared);
+          const RunOutcome out = simulate(run_scene, shared, false, {}, o.duration_s);
+          ++c.runs;
+          if (c.device.empty()) {
+            c.device = out.device_model;
+            // Colgate & Schenkel: b_m > K T / 2 + |B|.
+            const double bm = run_scene.devices[0].device.config.value("damping", nlohmann::json()).is_null()
+                                  ? std::numeric_limits<double>::quiet_NaN()
+                                  : to_si(run_scene.devices[0].device.config["damping"], "N*s/m", "device.damping");
+            c.passivity_bound_N_per_m = std::max(0.0, 2.0 * (bm - std::abs(t.damping)) * (1.0 / out.trace.period_s));
+          }
+          kd.push_back(out.metrics.displayed_stiffness);
+          if (!out.metrics.stable) {
+            if (failed == 0) first_failure = "operator sample " + std::to_string(op) + ": " + out.metrics.stability_reason;
+            if (++failed > allowed) return false;
+          }
+        }
+        displayed = kd;
+        return true;
+      };
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      double lo = o.k_min_N_per_m, hi = o.k_max_N_per_m;
+      // The note is always the first failing hand of the unstable end of the bracket.
+      try {
+        if (stable(hi)) {
+          c.k_stable_N_per_m = hi;
+          c.k_unstable_N_per_m = nan;
+        } else {
+          c.note = first_failure;
+          if (!stable(lo)) {
+            c.k_stable_N_per_m = nan;
+            c.k_unstable_N_per_m = lo;
+            c.note = first_failure;
+          } else {
+            for (int step = 0; step < o.steps; ++step) {
+              const double mid = std::sqrt(lo * hi);
+              if (stable(mid)) lo = mid;
+              else {
+                hi = mid;
+                c.note = first_failure;
+              }
+            }
+            c.k_stable_N_per_m = lo;
+            c.k_unstable_N_per_m = hi;
+          }
+        }
+      } catch (const std::exception& e) {
+        // A run that cannot be built fails this cell, not the process.
+        c.k_stable_N_per_m = c.k_unstable_N_per_m = nan;
+        c.note = std::string("error: ") + e.what();
+      }
+      const nlohmann::json kd = median_iqr(displayed);
+      c.displayed_median_N_per_m = kd["median"].is_number() ? kd["median"].get<double>() : nan;
+      c.displayed_q1_N_per_m = kd["iqr"][0].is_number() ? kd["iqr"][0].get<double>() : nan;
+      c.displayed_q3_N_per_m = kd["iqr"][1].is_number() ? kd["iqr"][1].get<double>() : nan;
+      progress.advance();
+  });
+  progress.finish();
+  return cells;
+}
+
+
+nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& o) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& c : cells)
+    list.push_back({{"device", c.device},
+                    {"stabilizer", c.stabilizer},
+                    {"virtual_damping", c.damping_N_s_per_m},
+                    {"k_max", number_or_null(c.k_stable_N_per_m)},
+                    {"k_unstable", number_or_null(c.k_unstable_N_per_m)},
+                    {"passivity_bound", number_or_null(c.passivity_bound_N_per_m)},
+                    {"displayed_stiffness_at_k_max", {{"median", number_or_null(c.displayed_median_N_per_m)},
+                                                      {"iqr", {number_or_null(c.displayed_q1_N_per_m), number_or_null(c.displayed_q3_N_per_m)}}}},
+                    {"runs", c.runs},
+                    {"unstable_reason", c.note}});
+  return {{"zwidth", {{"operators", o.operators},
+                      {"min_stable_fraction", o.min_stable_fraction},
+                      {"k_min", o.k_min_N_per_m},
+                      {"k_max", o.k_max_N_per_m},
+                      {"steps", o.steps}}},
+          {"cells", list}};
+}
+
+std::string zwidth_table(const std::vector<ZWidthCell>& cells) {
+  Table t({"device", "stabilizer", "B [N*s/m]", "K_max [N/mm]", "unstable at [N/mm]", "k_d at K_max [N/mm]",
+           "2(b_m-B)/T [N/mm]", "runs"});
+  for (const auto& c : cells) {
+    std::string k = std::isnan(c.k_stable_N_per_m) ? "< " + fixed(c.k_unstable_N_per_m * 1e-3, 2)
+                    : std::isnan(c.k_unstable_N_per_m) ? ">= " + fixed(c.k_stable_N_per_m * 1e-3, 2)
+                                                       : fixed(c.k_stable_N_per_m * 1e-3, 2);
+    // What the population felt at K_max: median [IQR] of the displayed stiffness.
+    const std::string kd = std::isnan(c.displayed_median_N_per_m)
+                               ? "-"
+                               : fixed(c.displayed_median_N_per_m * 1e-3, 2) + " [" +
+                                     fixed(c.displayed_q1_N_per_m * 1e-3, 2) + "-" +
+                                     fixed(c.displayed_q3_N_per_m * 1e-3, 2) + "]";
+    t.add_row({c.device, c.stabilizer, fixed(c.damping_N_s_per_m, 2), k, fixed(c.k_unstable_N_per_m * 1e-3, 2), kd,
+               fixed(c.passivity_bound_N_per_m * 1e-3, 2), std::to_string(c.runs)});
+  }
+  return t.render();
+}
+
+std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells,
+                                                const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir / "data");
+  std::map<std::string, std::vector<const ZWidthCell*>> by_device;
+  for (const auto& c : cells) by_device[c.device].push_back(&c);
+  std::vector<fs::path> made;
+  for (const auto& [device, list] : by_device) {
+    std::string stem = "zwidth_" + device;
+    for (auto& ch : stem)
+      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    std::vector<std::string> stabs;
+    for (auto* c : list)
+      if (std::find(stabs.begin(), stabs.end(), c->stabilizer) == stabs.end()) stabs.push_back(c->stabilizer);
+    const fs::path data = dir / "data" / (stem + ".dat");
+    {
+      std::ofstream d(data);
+      d << "# one block per stabilizer: B_N_s_per_m K_max_N_per_mm K_unstable_N_per_mm bound_N_per_mm\n";
+      for (const auto& s : stabs) {
+        d << "# " << s << "\n";
+        for (auto* c : list)
+          if (c->stabilizer == s) {
+            const double ks = std::isnan(c->k_stable_N_per_m) ? 0.0 : c->k_stable_N_per_m * 1e-3;
+            d << c->damping_N_s_per_m << " " << ks << " "
+              << (std::isnan(c->k_unstable_N_per_m) ? ks : c->k_unstable_N_per_m * 1e-3) << " "
+              << c->passivity_bound_N_per_m * 1e-3 << "\n";
+          }
+        d << "\n\n";
+      }
+    }
+    const bool single_b = list.size() == stabs.size();
+    for (const char* kind : {"png", "svg"}) {
+      const fs::path script = dir / "data" / (stem + "_" + kind + ".gp");
+      const fs::path out = dir / (stem + "." + kind);
+      std::ofstream s(script);
+      s << "set terminal " << (std::string(kind) == "png" ? "pngcairo" : "svg") << " size 1000,600 font 'Sans,11'\n"
+        << "set output '" << out.string() << "'\nset termoption noenhanced\nset grid\nset logscale y\n"
+        << "set ylabel 'largest stable K [N/mm]'\nset title 'Z-width on " << device
+        << " (bars: stable .. unstable bracket)'\n";
+      if (single_b) {
+        s << "set style fill solid 0.6\nset boxwidth 0.6\nset xrange [-0.5:" << stabs.size() - 0.5 << "]\n"
+          << "set yrange [0.05:*]\nset key top left\nset xtics (";
+        for (std::size_t i = 0; i < stabs.size(); ++i) s << (i ? ", " : "") << "'" << stabs[i] << "' " << i;
+        s << ") rotate by -30\nplot '" << data.string() << "' using (column(-2)):2 with boxes title 'K_max', '' using (column(-2)):2:2:3 with yerrorbars lc rgb 'black' pt 0 title 'bracket', '' using (column(-2)):4 with points pt 5 ps 1.5 title '2(b_m - B)/T'\n";
+      } else {
+        s << "set xlabel 'virtual damping B [N*s/m]'\nset key outside right\nplot ";
+        for (std::size_t i = 0; i < stabs.size(); ++i)
+          s << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints lw 2 title '"
+            << stabs[i] << "'";
+        s << ", '" << data.string() << "' index 0 using 1:4 with lines dt 2 lc rgb 'black' title '2(b_m - B)/T'\n";
+      }
+      s.close();
+      run_gnuplot(script);
+      made.push_back(out);
+    }
+  }
+  return made;
+}
+
+}  // namespace haptic::bench
