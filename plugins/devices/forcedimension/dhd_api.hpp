@@ -1,8 +1,9 @@
 #pragma once
 // The subset of Force Dimension's DHD API (dhdc.h) the plugin uses,
 // re-declared so that nothing of the SDK is needed to build. Names, values
-// and signatures as the vendor's header declares them; docs/forcedimension.md
-// lists the sources. The functions have C linkage; the trailing `char ID`
+// and signatures as the vendor's headers (3.5.1 to 3.17.5) declare them;
+// docs/forcedimension.md lists the sources and what differs per release
+// (dhd_release.hpp). The functions have C linkage; the trailing `char ID`
 // selects a device (-1 = the default device, the last one opened).
 //
 // Return convention: 0 on success, -1 on error (then dhdErrorGetLast(), per
@@ -34,6 +35,7 @@ enum Error : int {
   DHD_ERROR_NOT_ENABLED,
   DHD_ERROR_DEVICE_IN_USE,
   DHD_ERROR_INVALID,
+  DHD_ERROR_NO_REGULATION,  // from 3.10.0
 };
 
 // Device types (dhdGetSystemType).
@@ -53,6 +55,14 @@ inline constexpr int DHD_DEVICE_SIGMA331 = 104;
 inline constexpr int DHD_DEVICE_SIGMA331_LEFT = 105;
 inline constexpr int DHD_DEVICE_SIGMA33P = 106;
 inline constexpr int DHD_DEVICE_SIGMA33P_LEFT = 107;
+// Newer devices, in the 3.17.5 header; the release that added each is not
+// confirmed. 131/132 are read as right/left like 108/109 (not confirmed).
+inline constexpr int DHD_DEVICE_LAMBDA331 = 108;
+inline constexpr int DHD_DEVICE_LAMBDA331_LEFT = 109;
+inline constexpr int DHD_DEVICE_LAMBDA6 = 131;
+inline constexpr int DHD_DEVICE_LAMBDA6_LEFT = 132;
+inline constexpr int DHD_DEVICE_LAMBDA3 = 203;
+inline constexpr int DHD_DEVICE_SIGMA3 = 206;
 
 inline constexpr unsigned char DHD_ON = 1;
 inline constexpr unsigned char DHD_OFF = 0;
@@ -61,15 +71,18 @@ inline constexpr unsigned char DHD_OFF = 0;
 inline constexpr int DHD_TIMEGUARD = 1;        // data was recent enough: no new USB transfer
 inline constexpr int DHD_MOTOR_SATURATED = 2;  // dhdSetForce: a motor reached its limit
 
-// dhdGetStatus: an array of DHD_MAX_STATUS ints, indexed by these.
-inline constexpr int DHD_MAX_STATUS = 16;
+// dhdGetStatus writes DHD_MAX_STATUS ints, and DHD_MAX_STATUS depends on
+// the release (15, 16 or 17: dhd_release.hpp): the plugin passes a buffer
+// of kStatusBufferEntries, more than any release writes, zero-filled.
+inline constexpr int kStatusBufferEntries = 32;
 inline constexpr int DHD_STATUS_POWER = 0;
 inline constexpr int DHD_STATUS_CONNECTED = 1;
 inline constexpr int DHD_STATUS_FORCE = 5;
 inline constexpr int DHD_STATUS_ERROR = 9;
 inline constexpr int DHD_STATUS_FORCEOFFCAUSE = 14;
 
-// Why the device left FORCE mode (status[DHD_STATUS_FORCEOFFCAUSE]).
+// Why the device left FORCE mode (status[DHD_STATUS_FORCEOFFCAUSE]); 3.17.5
+// renames these constants, with the same values.
 inline constexpr int DHD_FORCEOFF_NONE = 0;
 inline constexpr int DHD_FORCEOFF_BUTTON = 1;
 inline constexpr int DHD_FORCEOFF_VELOCITY = 2;
@@ -78,7 +91,8 @@ inline constexpr int DHD_FORCEOFF_SOFTWARE = 4;
 inline constexpr int DHD_FORCEOFF_USBDISCN = 5;
 inline constexpr int DHD_FORCEOFF_DEADMAN = 6;
 
-// dhdSetWatchdog's unit: 125 us per count, one unsigned byte.
+// dhdSetWatchdog's unit: 125 us per count, one unsigned byte (the unit is
+// from third-party binding docs, not a header: docs/forcedimension.md).
 inline constexpr double kWatchdogTick_s = 125e-6;
 inline constexpr int kWatchdogMaxTicks = 255;
 
@@ -96,9 +110,11 @@ using EnableForceFn = int(unsigned char val, char id);
 using GetVector3Fn = int(double* x, double* y, double* z, char id);
 using SetForceFn = int(double fx, double fy, double fz, char id);
 using GetButtonMaskFn = unsigned int(char id);
-using GetStatusFn = int(int status[DHD_MAX_STATUS], char id);
+using GetStatusFn = int(int* status, char id);  // writes the release's DHD_MAX_STATUS ints
 using GetMaxForceFn = double(char id);
-using SetWatchdogFn = int(unsigned char val, char id);
+using SetWatchdogFn = int(unsigned char val, char id);  // expert: needs dhdEnableExpertMode
+using ExpertModeFn = int();  // dhdEnableExpertMode / dhdDisableExpertMode: process-wide
+using GetSDKVersionFn = void(int* major, int* minor, int* release, int* revision);
 using ErrorGetLastFn = int();
 using ErrorGetStrFn = const char*(int error);
 }

@@ -32,8 +32,10 @@ constexpr std::array kTable{
                   "the SDK could not compute the device's kinematics (a position outside the "
                   "device's geometric model; the device may need a reset / calibration)"},
     DhdErrorEntry{DHD_ERROR_EXPERT_MODE_DISABLED, "DHD_ERROR_EXPERT_MODE_DISABLED",
-                  "the call needs the SDK's expert mode, which is off (a plugin bug: it uses "
-                  "no expert calls)"},
+                  "the call is in the SDK's expert section and expert mode was off (the plugin "
+                  "turns expert mode on around its one expert call, dhdSetWatchdog: another "
+                  "thread of this program turning it off in between would do this); set "
+                  "device.watchdog = 0 to skip the call, and report it with the SDK release"},
     DhdErrorEntry{DHD_ERROR_NOT_IMPLEMENTED, "DHD_ERROR_NOT_IMPLEMENTED",
                   "this device or this SDK release does not offer the function the plugin called"},
     DhdErrorEntry{DHD_ERROR_OUT_OF_MEMORY, "DHD_ERROR_OUT_OF_MEMORY", "the SDK ran out of memory"},
@@ -58,6 +60,10 @@ constexpr std::array kTable{
     DhdErrorEntry{DHD_ERROR_DEVICE_IN_USE, "DHD_ERROR_DEVICE_IN_USE",
                   "the device is already open in another program (or another run): close it"},
     DhdErrorEntry{DHD_ERROR_INVALID, "DHD_ERROR_INVALID", "an argument was invalid"},
+    DhdErrorEntry{DHD_ERROR_NO_REGULATION, "DHD_ERROR_NO_REGULATION",
+                  "the SDK reports that no regulation is running for the device (SDK 3.10.0 and "
+                  "later; the vendor's meaning is not confirmed, the SDK's own words follow): "
+                  "power-cycle the device and run again"},
 };
 
 }  // namespace

@@ -31,17 +31,32 @@ template <class F>
 void DhdLibrary::resolve(F*& slot, const char* name) {
   if (!library_.has(name))
     throw DeviceError("forcedimension: " + path_ + " has no function \"" + name +
-                      "\": it is not Force Dimension's DHD library, or an incomplete or too old "
-                      "one (the plugin needs an SDK with dhdGetMaxForce and dhdSetWatchdog). "
-                      "Install a current Force Dimension SDK and point HAPTIC_DHD_LIBRARY at "
-                      "its libdhd.so.");
+                      "\": it is not Force Dimension's DHD library, or an incomplete one (the "
+                      "plugin supports SDK " + dhd_supported_releases() + "). Install a "
+                      "supported Force Dimension SDK and point HAPTIC_DHD_LIBRARY at its "
+                      "libdhd.so.");
   slot = &library_.get<F>(name);
+}
+
+// Before any other symbol: a release without dhdGetMaxForce (3.7.x) is named
+// as such, not reported as a library with a function missing.
+void DhdLibrary::check_release() {
+  dhd::GetSDKVersionFn* version = nullptr;
+  resolve(version, "dhdGetSDKVersion");
+  version(&release_.major, &release_.minor, &release_.release, &release_.revision);
+  const std::string reason = dhd_unsupported_reason(release_);
+  if (!reason.empty())
+    throw DeviceError("forcedimension: " + path_ + " is Force Dimension SDK " + release_.text(true) +
+                      ", which this plugin does not support: " + reason + ". Supported: " +
+                      dhd_supported_releases() + ". Install a supported SDK and point "
+                      "HAPTIC_DHD_LIBRARY at its libdhd.so (docs/forcedimension.md).");
 }
 
 std::unique_ptr<DhdLibrary> DhdLibrary::load(const std::vector<std::string>& candidates) {
   std::unique_ptr<DhdLibrary> lib(new DhdLibrary);
   lib->path_ = devices::load_vendor_library(lib->library_, candidates,
                                             {"forcedimension", "the Force Dimension DHD library", kInstallAdvice});
+  lib->check_release();
   lib->resolve(lib->getDeviceCount, "dhdGetDeviceCount");
   lib->resolve(lib->open, "dhdOpen");
   lib->resolve(lib->openID, "dhdOpenID");
@@ -59,6 +74,8 @@ std::unique_ptr<DhdLibrary> DhdLibrary::load(const std::vector<std::string>& can
   lib->resolve(lib->getStatus, "dhdGetStatus");
   lib->resolve(lib->getMaxForce, "dhdGetMaxForce");
   lib->resolve(lib->setWatchdog, "dhdSetWatchdog");
+  lib->resolve(lib->enableExpertMode, "dhdEnableExpertMode");
+  lib->resolve(lib->disableExpertMode, "dhdDisableExpertMode");
   lib->resolve(lib->errorGetLast, "dhdErrorGetLast");
   lib->resolve(lib->errorGetStr, "dhdErrorGetStr");
   return lib;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "dhd_device_types.hpp"
 #include "dhd_error_table.hpp"
 #include "dhd_frame.hpp"
 #include "haptic/errors.hpp"
@@ -59,6 +60,8 @@ void ForceDimensionDevice::open() {
   warnings_.clear();
   info_ = settings_.profile;
   nominal_ = Nominal{};
+  nominal_.sdk_release = lib_->release().text();
+  nominal_.status_entries = dhd_status_entries(lib_->release());
   if (settings_.serial > 0 && settings_.device_index >= 0)
     throw DeviceError("forcedimension: device.device_index (" +
                       std::to_string(settings_.device_index) + ") and device.serial (" +
@@ -71,6 +74,20 @@ void ForceDimensionDevice::open() {
     close();
     throw;
   }
+  report_startup();
+}
+
+void ForceDimensionDevice::report_startup() {
+  const char* type = dhd_device_type_name(nominal_.system_type);
+  const std::string type_text = type ? type : "device type " + std::to_string(nominal_.system_type);
+  std::cerr << "haptic: forcedimension: " << display_name() << ", " << type_text
+            << ", through Force Dimension SDK " << lib_->release().text(true) << " (" << lib_->path()
+            << ")\n";
+  if (!type)
+    warn("forcedimension: device " + display_name() + " reports device type " +
+         std::to_string(nominal_.system_type) + ", which the plugin does not know: it drives it as "
+         "a translational device within the force limit in use; check the axes and the force "
+         "limit before trusting forces (docs/forcedimension.md)");
 }
 
 void ForceDimensionDevice::open_device() {
@@ -153,12 +170,48 @@ void ForceDimensionDevice::read_identity_and_limits() {
                       "none: set device.max_force in the scene or its profile");
 }
 
+namespace {
+
+// dhdSetWatchdog is in the SDK's expert section: without expert mode the SDK
+// refuses it (DHD_ERROR_EXPERT_MODE_DISABLED). Expert mode is process-wide
+// and cannot be queried, so it is on for the one call and off again after,
+// whatever happens: nothing of the plugin runs in expert mode otherwise.
+class ExpertModeScope {
+ public:
+  explicit ExpertModeScope(const DhdLibrary& lib) : lib_(lib), on_(lib.enableExpertMode() >= 0) {}
+  ~ExpertModeScope() {
+    if (on_) lib_.disableExpertMode();
+  }
+  ExpertModeScope(const ExpertModeScope&) = delete;
+  ExpertModeScope& operator=(const ExpertModeScope&) = delete;
+  bool on() const { return on_; }
+
+ private:
+  const DhdLibrary& lib_;
+  bool on_;
+};
+
+}  // namespace
+
 void ForceDimensionDevice::set_watchdog() {
   if (!(settings_.watchdog_s > 0.0)) return;
   const int ticks = std::clamp(static_cast<int>(std::lround(settings_.watchdog_s / dhd::kWatchdogTick_s)),
                                1, dhd::kWatchdogMaxTicks);
-  if (lib_->setWatchdog(static_cast<unsigned char>(ticks), id()) < 0) {
-    const int code = lib_->errorGetLast();
+  int result = 0, code = dhd::DHD_NO_ERROR;
+  {
+    const ExpertModeScope expert(*lib_);
+    if (!expert.on()) {
+      code = lib_->errorGetLast();
+      throw DeviceError("forcedimension: turning on the SDK's expert mode (dhdEnableExpertMode), "
+                        "which dhdSetWatchdog needs, failed on device " + display_name() + ": " +
+                        describe_dhd_error(code, lib_->errorGetStr(code)) +
+                        ". Set device.watchdog = 0 to leave the device's watchdog as it is (a "
+                        "stalled servo loop then leaves the last force on until the engine stops).");
+    }
+    result = lib_->setWatchdog(static_cast<unsigned char>(ticks), id());
+    if (result < 0) code = lib_->errorGetLast();  // before dhdDisableExpertMode sets its own
+  }
+  if (result < 0) {
     if (code == dhd::DHD_ERROR_NOT_AVAILABLE || code == dhd::DHD_ERROR_NOT_IMPLEMENTED) {
       warn("forcedimension: device " + display_name() + " has no watchdog (" +
            describe_dhd_error(code, nullptr) +
@@ -214,8 +267,14 @@ void ForceDimensionDevice::record_dhd_fault(const char* call) noexcept {
   record_fault(Fault::dhd_error, lib_->errorGetLast(), call);
 }
 
+// The indices read are below the shortest release's length (15, in 3.5.1).
+static_assert(dhd::DHD_STATUS_FORCE < 15 && dhd::DHD_STATUS_FORCEOFFCAUSE < 15);
+
 bool ForceDimensionDevice::poll_status() noexcept {
-  int status[dhd::DHD_MAX_STATUS] = {};
+  // Room for any release's status array (15 to 17 ints): the SDK writes its
+  // whole DHD_MAX_STATUS whatever the buffer, and the plugin reads only the
+  // entries every release has.
+  int status[dhd::kStatusBufferEntries] = {};
   if (lib_->getStatus(status, id()) < 0) {
     record_dhd_fault("dhdGetStatus");
     return false;

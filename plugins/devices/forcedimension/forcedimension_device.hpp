@@ -42,6 +42,8 @@ class ForceDimensionDevice final : public Device {
     bool has_wrist = false;      // orientation available (omega.6/.7, sigma.7, ...)
     double max_force_N = std::numeric_limits<double>::quiet_NaN();  // dhdGetMaxForce; NaN = no limit set
     int watchdog_ticks = 0;      // what dhdSetWatchdog was given (125 us each); 0 = not set
+    std::string sdk_release;     // dhdGetSDKVersion: "3.11.1"
+    int status_entries = 0;      // how many ints this release's dhdGetStatus writes
   };
 
   // Ticks between two dhdGetStatus polls (a device that left FORCE mode, by
@@ -79,6 +81,7 @@ class ForceDimensionDevice final : public Device {
   void open_device();
   void read_identity_and_limits();
   void set_watchdog();
+  void report_startup();
   void record_dhd_fault(const char* call) noexcept;
   void record_fault(Fault fault, int code, const char* call) noexcept;
   void zero_force_now() noexcept;

@@ -1,7 +1,10 @@
 #pragma once
 // Shared by the forcedimension tests: the stand-in's hooks (reached through
-// the very file the plugin loads), device settings, a few engine-free ticks.
+// the very file the plugin loads), device settings, a few engine-free ticks,
+// the SDK releases the plugin supports.
+#include <array>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <type_traits>
 
@@ -15,9 +18,14 @@ namespace haptic::test::forcedimension {
 using haptic::plugins::forcedimension::ForceDimensionDevice;
 
 struct Standin {
+  explicit Standin(const char* path) : lib(path) {}
 #define STANDIN_HOOK(name) decltype(&::name) name = lib.get<std::remove_pointer_t<decltype(&::name)>>(#name)
-  boost::dll::shared_library lib{HAPTIC_STANDIN_DHD};
+  boost::dll::shared_library lib;
   STANDIN_HOOK(standin_reset);
+  STANDIN_HOOK(standin_set_release);
+  STANDIN_HOOK(standin_status_entries);
+  STANDIN_HOOK(standin_expert_mode);
+  STANDIN_HOOK(standin_watchdog_refusals);
   STANDIN_HOOK(standin_set_device_count);
   STANDIN_HOOK(standin_set_device);
   STANDIN_HOOK(standin_set_max_force);
@@ -50,12 +58,24 @@ struct Standin {
   }
 };
 
-// The stand-in, loaded once per process and reset for each test.
-inline Standin& fresh_standin() {
-  static Standin* s = new Standin;  // stays loaded, like the plugin's copy
+// A stand-in build (HAPTIC_STANDIN_DHD, or _LEGACY for the releases without
+// dhdGetMaxForce), loaded once per process and reset for each test.
+inline Standin& fresh_standin(const char* path = HAPTIC_STANDIN_DHD) {
+  static auto* loaded = new std::map<std::string, Standin*>;  // stay loaded, like the plugin's copies
+  Standin*& s = (*loaded)[path];
+  if (!s) s = new Standin(path);
   s->standin_reset();
   return *s;
 }
+
+// The SDK releases the plugin supports, one per header the facts come from,
+// with how many status ints each writes.
+struct SupportedRelease {
+  const char* release;
+  int status_entries;
+};
+inline constexpr std::array kSupportedReleases{
+    SupportedRelease{"3.10.0", 16}, SupportedRelease{"3.11.1", 17}, SupportedRelease{"3.17.5", 17}};
 
 // Sets (or with null, unsets) an environment variable for one scope.
 class ScopedEnv {
@@ -75,8 +95,10 @@ class ScopedEnv {
   bool had_ = false;
 };
 
-// HAPTIC_DHD_LIBRARY pointing at the stand-in.
-inline ScopedEnv use_standin() { return ScopedEnv("HAPTIC_DHD_LIBRARY", HAPTIC_STANDIN_DHD); }
+// HAPTIC_DHD_LIBRARY pointing at a stand-in build.
+inline ScopedEnv use_standin(const char* path = HAPTIC_STANDIN_DHD) {
+  return ScopedEnv("HAPTIC_DHD_LIBRARY", path);
+}
 
 inline ForceDimensionDevice::Settings settings(double max_force_N = 8.0) {
   ForceDimensionDevice::Settings s;

@@ -1,8 +1,9 @@
 // The flat-wall scene run through `forcedimension` on the stand-in (the
 // engine's own real-time loop calls read/write each period) against the same
-// scene on `simulated`. The stand-in's handle is a simulated device built
-// from the same scene section, so the two runs share the physics and differ
-// only in the path: the DHD API, the axis permutation, the real-time loop.
+// scene on `simulated`, once per SDK release the plugin supports. The
+// stand-in's handle is a simulated device built from the same scene section,
+// so the two runs share the physics and differ only in the path: the DHD API
+// of that release, the axis permutation, the real-time loop.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -59,8 +60,11 @@ const std::vector<std::string> kOverrides{"device.plugin=forcedimension"};
 
 }  // namespace
 
-TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 um and 1 mN",
+TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 um and 1 mN, "
+          "on every supported SDK release",
           "[forcedimension][flat_wall]") {
+  const SupportedRelease release = GENERATE(from_range(kSupportedReleases));
+  INFO("SDK " << release.release);
   const Scene simulated = load_scene(haptic::test::scene_path("flat_wall.json"));
   const Scene fd = load_scene(haptic::test::scene_path("flat_wall.json"), kOverrides);
   REQUIRE(simulated.device.plugin == "simulated");
@@ -70,6 +74,7 @@ TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
+  REQUIRE(s.standin_set_release(release.release) == 0);
   const auto env = use_standin();
   auto handle = haptic::test::registry().create_device(simulated.device, device_context(simulated));
   handle->open();
@@ -97,6 +102,8 @@ TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 
   CHECK(*std::max_element(on_fd.fy_N.begin(), on_fd.fy_N.end()) > 0.5);
   CHECK(s.output_force().norm() == 0.0);
   CHECK(s.standin_device_open(0) == 0);  // engine.stop() closed it
+  CHECK(s.standin_watchdog(0) == 32);    // set, in expert mode
+  CHECK(s.standin_expert_mode() == 0);
 }
 
 TEST_CASE("forcedimension: flat wall: a device lost mid-run stops the engine with the DHD message",

@@ -195,8 +195,8 @@ TEST_CASE("forcedimension: enabling sets the watchdog, then forces on; close tur
 
 TEST_CASE("forcedimension: every DHD error code has a name and a meaning", "[forcedimension]") {
   using namespace haptic::plugins::forcedimension;
-  CHECK(dhd_error_table().size() == 22);  // DHD_NO_ERROR .. DHD_ERROR_INVALID
-  for (int code = 0; code < 22; ++code) {
+  CHECK(dhd_error_table().size() == 23);  // DHD_NO_ERROR .. DHD_ERROR_NO_REGULATION (3.10.0)
+  for (int code = 0; code < 23; ++code) {
     const auto* e = find_dhd_error(code);
     REQUIRE(e);
     CHECK(std::string(e->name).rfind("DHD_", 0) == 0);

@@ -192,49 +192,88 @@ unsigned int dhdGetButtonMask(char ID) {
   return d ? d->buttons : 0u;
 }
 
-int dhdGetStatus(int status[DHD_MAX_STATUS], char ID) {
+int dhdGetStatus(int status[], char ID) {
   const auto l = lock();
-  SimDevice* d = Standin::instance().resolve(ID);
+  auto& s = Standin::instance();
+  SimDevice* d = s.resolve(ID);
   if (!d) return -1;
   if (d->lost) {
     standin::set_error(DHD_ERROR_COM);
     return -1;
   }
-  for (int i = 0; i < DHD_MAX_STATUS; ++i) status[i] = 0;
+  // The whole of the release's array, as the SDK writes it: a caller's
+  // buffer sized for an older release is overrun here.
+  for (int i = 0; i < s.release.status_entries; ++i) status[i] = 0;
   status[DHD_STATUS_POWER] = 1;
   status[DHD_STATUS_CONNECTED] = 1;
   status[DHD_STATUS_FORCE] = d->forces_enabled && d->force_off_cause == DHD_FORCEOFF_NONE;
   status[DHD_STATUS_FORCEOFFCAUSE] = d->force_off_cause;
+  if (s.release.status_entries > DHD_STATUS_AXISCHECKED) status[DHD_STATUS_AXISCHECKED] = 1;
   return 0;
 }
 
+#ifndef STANDIN_DHD_LEGACY
 double dhdGetMaxForce(char ID) {
   const auto l = lock();
   SimDevice* d = Standin::instance().resolve(ID);
   return d ? d->max_force_N : -1.0;
 }
+#endif
 
 #ifndef STANDIN_OMIT_SET_WATCHDOG
 int dhdSetWatchdog(unsigned char val, char ID) {
   const auto l = lock();
-  SimDevice* d = Standin::instance().resolve(ID);
+  auto& s = Standin::instance();
+  SimDevice* d = s.resolve(ID);
   if (!d) return -1;
+  if (!s.expert_mode) {  // an expert-section call, in every release
+    ++s.watchdog_refusals;
+    standin::set_error(DHD_ERROR_EXPERT_MODE_DISABLED);
+    return -1;
+  }
   d->watchdog = val;
   return 0;
 }
 #endif
 
+int dhdEnableExpertMode(void) {
+  const auto l = lock();
+  Standin::instance().expert_mode = true;
+  standin::set_error(DHD_NO_ERROR);
+  return 0;
+}
+
+int dhdDisableExpertMode(void) {
+  const auto l = lock();
+  Standin::instance().expert_mode = false;
+  standin::set_error(DHD_NO_ERROR);
+  return 0;
+}
+
+void dhdGetSDKVersion(int* major, int* minor, int* release, int* revision) {
+  const auto l = lock();
+  const auto& r = Standin::instance().release;
+  *major = r.major;
+  *minor = r.minor;
+  *release = r.release;
+  *revision = r.revision;
+}
+
 int dhdErrorGetLast(void) { return standin::last_error(); }
 
 const char* dhdErrorGetStr(int error) {
+  const auto l = lock();
+  if (error < 0 || error > Standin::instance().release.last_error) return "undocumented error (stand-in)";
   switch (error) {
     case DHD_NO_ERROR: return "no error (stand-in)";
     case DHD_ERROR_COM: return "communication error between the host and the device (stand-in)";
     case DHD_ERROR_NO_DEVICE_FOUND: return "no compatible device found (stand-in)";
     case DHD_ERROR_TIMEOUT: return "timeout (stand-in)";
+    case DHD_ERROR_EXPERT_MODE_DISABLED: return "expert mode disabled (stand-in)";
     case DHD_ERROR_INVALID_INDEX: return "invalid index (stand-in)";
     case DHD_ERROR_DEVICE_IN_USE: return "device in use (stand-in)";
-    default: return "undocumented error (stand-in)";
+    case DHD_ERROR_NO_REGULATION: return "no regulation (stand-in)";
+    default: return "error (stand-in)";
   }
 }
 

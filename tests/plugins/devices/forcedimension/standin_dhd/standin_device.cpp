@@ -1,5 +1,8 @@
 #include "standin_device.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace standin {
 namespace {
 thread_local int t_last_error = DHD_NO_ERROR;  // the DHD keeps its last error per thread
@@ -21,6 +24,24 @@ void Standin::reset() {
   for (int i = 0; i < kMaxDevices; ++i) {
     devices[i] = SimDevice{};
     devices[i].serial = 11001 + i;
+  }
+  expert_mode = false;
+  watchdog_refusals = 0;
+  release = default_release();
+  // A test set up for a release this build cannot play must not pass by
+  // playing another one.
+  if (const char* wanted = std::getenv("HAPTIC_STANDIN_DHD_RELEASE"); wanted && *wanted) {
+    Release r;
+    const bool parsed = parse_release(wanted, r);
+    if (!parsed || !playable(r)) {
+      const char* why = !parsed           ? "not a release"
+                        : r.has_max_force ? "it has dhdGetMaxForce, which this build leaves out"
+                                          : "it has no dhdGetMaxForce: use the legacy build";
+      std::fprintf(stderr, "stand-in libdhd.so: cannot play HAPTIC_STANDIN_DHD_RELEASE=%s: %s\n", wanted,
+                   why);
+      std::abort();
+    }
+    release = r;
   }
   set_error(DHD_NO_ERROR);
 }

@@ -10,6 +10,7 @@
 
 #include "haptic/device.hpp"
 #include "standin_dhd.h"
+#include "standin_release.hpp"
 
 namespace standin {
 
@@ -54,6 +55,9 @@ struct Standin {
   int default_id = -1;
   haptic::Device* backend = nullptr;  // device 0's handle when set (engine frame)
   double backend_period_s = 1e-3;
+  Release release;              // the SDK release played
+  bool expert_mode = false;     // process-wide, as the SDK's
+  unsigned long watchdog_refusals = 0;
 };
 
 void set_error(int code);

@@ -25,6 +25,29 @@ void standin_reset(void) {
   Standin::instance().reset();
 }
 
+int standin_set_release(const char* release) {
+  const auto l = lock();
+  standin::Release r;
+  if (!standin::parse_release(release, r) || !standin::playable(r)) return -1;
+  Standin::instance().release = r;
+  return 0;
+}
+
+int standin_status_entries(void) {
+  const auto l = lock();
+  return Standin::instance().release.status_entries;
+}
+
+int standin_expert_mode(void) {
+  const auto l = lock();
+  return Standin::instance().expert_mode ? 1 : 0;
+}
+
+unsigned long standin_watchdog_refusals(void) {
+  const auto l = lock();
+  return Standin::instance().watchdog_refusals;
+}
+
 void standin_set_device_count(int count) {
   const auto l = lock();
   Standin::instance().count = count < 0 ? 0 : (count > standin::kMaxDevices ? standin::kMaxDevices : count);
