@@ -103,8 +103,9 @@ inline PhantomDevice::Settings settings(double max_force_N = 8.5) {
   return s;
 }
 
+// Waits for `done`; the timeout only bounds a hang, it is no speed test.
 template <class Predicate>
-bool wait_until(Predicate done, double timeout_s = 5.0) {
+bool wait_until(Predicate done, double timeout_s = 30.0) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!done()) {
     if (std::chrono::steady_clock::now() > end) return false;

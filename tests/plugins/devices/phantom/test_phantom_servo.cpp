@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
-#include <thread>
 
 #include "alloc_counter.hpp"
 #include "haptic/errors.hpp"
@@ -103,20 +102,21 @@ TEST_CASE("phantom: the HD scheduler drives ticks at the set rate, at maximum pr
     device.enable_forces();
     Probe probe;
     probe.device = &device;
+    constexpr long kTicks = 100;
     const auto start = std::chrono::steady_clock::now();
     device.start_scheduler(&Probe::tick, &probe);
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));
-    const long ticks = probe.ticks.load();
+    REQUIRE(wait_until([&] { return probe.ticks.load() >= kTicks; }));
+    device.stop_scheduler();  // after it, the probe is this thread's to read
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double device_time = probe.last.time_s;
-    device.stop_scheduler();
+    const long ticks = probe.ticks.load();
     CHECK(s.standin_last_priority() == HD_MAX_SCHEDULER_PRIORITY);
     CHECK(s.standin_scheduler_rate() == static_cast<unsigned long>(rate));
-    // Absolute-time sleeps in the scheduler: the count tracks wall time
-    // (generous bounds: the test machine is shared).
-    CHECK(static_cast<double>(ticks) == Approx(rate * elapsed).epsilon(0.25));
-    // Device time stamps advance one period per tick.
-    CHECK(device_time == Approx(static_cast<double>(ticks - 1) / rate).margin(2.0 / rate));
+    // Device time stamps advance one period per tick, exactly.
+    CHECK(probe.last.time_s == Approx(static_cast<double>(ticks - 1) / rate).margin(1e-12));
+    // The scheduler sleeps to absolute times, so ticks never come faster
+    // than the rate (less a 20 ms catch-up after a stall). A slow machine
+    // only makes them later: no upper bound.
+    CHECK(elapsed >= static_cast<double>(ticks - 1) / rate - 0.025);
     // The 64-bit handle was kept whole: unscheduling removed the callback.
     CHECK(device.scheduler_handle() > 0xFFFFFFFFul);
     CHECK(s.standin_callbacks_scheduled() == 0);
@@ -183,13 +183,17 @@ TEST_CASE("phantom: the servo callback does not allocate", "[phantom]") {
   device.start_scheduler(&Probe::tick, &probe);
   REQUIRE(wait_until([&] { return probe.ticks.load() >= 20; }));  // past any first-use setup
   // The count covers every thread: here only the HD scheduler thread runs
-  // (this one sleeps), through the stand-in, the plugin and the probe.
+  // (this one polls, without allocating), through the stand-in, the plugin
+  // and the probe. 100 ticks however long they take.
   const long ticks_before = probe.ticks.load();
-  const haptic::test::AllocationScope scope;
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const std::size_t allocations = scope.allocations();
-  const long ticks = probe.ticks.load() - ticks_before;
+  bool ran = false;
+  std::size_t allocations = 0;
+  {
+    const haptic::test::AllocationScope scope;
+    ran = wait_until([&] { return probe.ticks.load() >= ticks_before + 100; });
+    allocations = scope.allocations();
+  }
   device.stop_scheduler();
-  CHECK(ticks >= 30);
+  CHECK(ran);
   CHECK(allocations == 0);
 }
