@@ -1,8 +1,19 @@
 #pragma once
 // The part of OpenHaptics' HD C API this plugin uses: types, constants and
 // function signatures, declared here so the plugin builds without the SDK.
-// Values as in the vendor's Linux headers (OpenHaptics 3.0 and 3.3 agree);
+// Values as in the vendor's Linux headers (OpenHaptics 3.0 and 3.30 agree);
 // see docs/phantom.md. Units on the HD side: mm, mm/s, N, N/mm, N*s/mm.
+
+// The HD's calling convention: OpenHaptics' hdExport.h declares HDAPIENTRY
+// and HDCALLBACK __attribute__((stdcall)) on Linux. x86-64 ignores the
+// attribute, so the plain declarations below are right there; on 32-bit x86
+// they would not be (caller and callee would disagree on who pops the
+// arguments), and no 32-bit libHD.so was available to test a stdcall
+// variant against.
+#if defined(__i386__)
+#error "The phantom plugin does not support 32-bit x86: OpenHaptics' HD API is stdcall there, and the plugin's HD declarations (hd_api.hpp) are neither stdcall nor tested against a 32-bit libHD.so. Build for x86-64, or see docs/phantom.md."
+#endif
+
 namespace haptic::plugins::phantom::hd {
 
 using HHD = unsigned int;

@@ -7,6 +7,7 @@
 
 #include "haptic/errors.hpp"
 #include "hd_error_table.hpp"
+#include "hd_release.hpp"
 
 namespace haptic::plugins::phantom {
 namespace {
@@ -96,6 +97,7 @@ void PhantomDevice::open() {
   warnings_.clear();
   calibration_updates_ = 0;
   info_ = settings_.profile;
+  nominal_ = Nominal{};
 
   const char* name = settings_.device_name.empty() ? nullptr : settings_.device_name.c_str();
   handle_ = lib_->initDevice(name);
@@ -120,6 +122,7 @@ void PhantomDevice::open() {
   try {
     lib_->makeCurrentDevice(handle_);
     check("making the device current");
+    check_release();
     read_identity_and_limits();
     set_rate();
     lib_->startScheduler();
@@ -132,6 +135,41 @@ void PhantomDevice::open() {
     close();
     throw;
   }
+  std::cerr << "haptic: phantom: device " << display_name() << " (" << info_.model
+            << "), through OpenHaptics " << nominal_.hd_release << " (" << lib_->path() << ")\n";
+}
+
+// Before anything else is read: a release the plugin does not support is
+// refused, and open() closes the device again, its force output never on.
+void PhantomDevice::check_release() {
+  const char* reported = lib_->getString(hd::HD_VERSION);
+  const std::string shown = printable_hd_string(reported);
+  const hd::HDErrorInfo e = lib_->getError();
+  const std::string advice = std::string(". Supported: ") + hd_supported_releases() +
+                             ". Install a supported OpenHaptics and point HAPTIC_HD_LIBRARY at its "
+                             "libHD.so (docs/phantom.md).";
+  if (e.errorCode != hd::HD_SUCCESS) {
+    drain_errors();
+    throw DeviceError("phantom: " + lib_->path() + " did not report its OpenHaptics release: "
+                      "hdGetString(HD_VERSION) failed: " +
+                      describe_hd_error(e.errorCode, e.internalErrorCode, nullptr) + advice);
+  }
+  HdRelease release;
+  if (!parse_hd_release(reported, release))
+    throw DeviceError("phantom: " + lib_->path() + " reports OpenHaptics release \"" + shown +
+                      "\" (HD_VERSION), which the plugin cannot read as one" + advice);
+  switch (hd_support(release)) {
+    case HdSupport::refused:
+      throw DeviceError("phantom: " + lib_->path() + " is OpenHaptics " + release.text() +
+                        " (HD_VERSION \"" + shown + "\"), which this plugin does not support" + advice);
+    case HdSupport::unconfirmed:
+      warn("phantom: " + lib_->path() + " is OpenHaptics " + release.text() + " (HD_VERSION \"" + shown +
+           "\"): the plugin's HD declarations were checked against the 3.30 headers, not this "
+           "release's. Before trusting forces, make the hardware checks of docs/phantom.md");
+      break;
+    case HdSupport::supported: break;
+  }
+  nominal_.hd_release = release.text();
 }
 
 namespace {
@@ -172,7 +210,6 @@ void PhantomDevice::read_identity_and_limits() {
     return static_cast<int>(v);
   };
 
-  nominal_ = Nominal{};
   nominal_.model = text(hd::HD_DEVICE_MODEL_TYPE, "model");
   nominal_.serial = text(hd::HD_DEVICE_SERIAL_NUMBER, "serial number");
   nominal_.max_force_N = number(hd::HD_NOMINAL_MAX_FORCE, "nominal maximum force");

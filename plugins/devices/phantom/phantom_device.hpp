@@ -39,6 +39,7 @@ class PhantomDevice final : public Device {
     int output_dof = 0;
     std::string model;
     std::string serial;
+    std::string hd_release;  // the OpenHaptics release, "3.30" (HD_VERSION)
   };
 
   explicit PhantomDevice(Settings settings);
@@ -73,6 +74,7 @@ class PhantomDevice final : public Device {
   static hd::HDCallbackCode initial_state_callback(void* self) noexcept;
   static hd::HDCallbackCode calibration_status_callback(void* self) noexcept;
 
+  void check_release();
   void read_identity_and_limits();
   void set_rate();
   void calibrate();

@@ -34,7 +34,7 @@ set_target_properties(haptic_standin_hd_needs_io PROPERTIES OUTPUT_NAME HD SKIP_
 
 haptic_add_test(NAME test_device_phantom
   SOURCES test_phantom_open.cpp test_phantom_servo.cpp test_phantom_faults.cpp
-          test_phantom_library.cpp test_phantom_flat_wall.cpp
+          test_phantom_library.cpp test_phantom_flat_wall.cpp test_phantom_releases.cpp
   LIBRARIES haptic_device_phantom_static
   DEPENDS haptic_standin_hd haptic_standin_hd_broken haptic_standin_hd_needs_io
   PLUGINS ALL)

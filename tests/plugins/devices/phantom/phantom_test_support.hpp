@@ -2,6 +2,7 @@
 // Shared by the phantom tests: the stand-in's hooks (reached through the very
 // file the plugin loads), device settings, an engine-free servo probe.
 // Include after the plugin's headers: standin_hd.h #defines the HD names.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -21,6 +22,7 @@ struct Standin {
 #define STANDIN_HOOK(name) decltype(&::name) name = lib.get<std::remove_pointer_t<decltype(&::name)>>(#name)
   boost::dll::shared_library lib{HAPTIC_STANDIN_HD};
   STANDIN_HOOK(standin_reset);
+  STANDIN_HOOK(standin_set_release);
   STANDIN_HOOK(standin_inject_error);
   STANDIN_HOOK(standin_inject_rate_error);
   STANDIN_HOOK(standin_set_calibration);
@@ -102,6 +104,10 @@ inline PhantomDevice::Settings settings(double max_force_N = 8.5) {
   s.library = "libHD.so";
   return s;
 }
+
+// The OpenHaptics releases the plugin runs on, as HD_VERSION may report
+// them; the last two are accepted with a warning (headers not checked).
+inline constexpr std::array<const char*, 4> kSupportedReleases{"3.00", "3.30", "3.4.0", "3.5.0"};
 
 // Waits for `done`; the timeout only bounds a hang, it is no speed test.
 template <class Predicate>

@@ -1,9 +1,9 @@
 // The flat-wall scene run through `phantom` on the stand-in (the HD scheduler
 // drives the engine's tick in real time) against the same scene on
-// `simulated` (the engine's own loop). The stand-in's tip is a simulated
-// device built from the same scene section, so the two runs share the
-// physics and differ only in the path: HD API, mm <-> m, the HD scheduler
-// thread, measured periods.
+// `simulated` (the engine's own loop), once per OpenHaptics release the
+// plugin supports. The stand-in's tip is a simulated device built from the
+// same scene section, so the two runs share the physics and differ only in
+// the path: HD API, mm <-> m, the HD scheduler thread, measured periods.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -57,8 +57,11 @@ Run run_scene(const Scene& scene) {
 
 }  // namespace
 
-TEST_CASE("phantom: flat wall on the stand-in matches simulated within 1 um and 1 mN",
+TEST_CASE("phantom: flat wall on the stand-in matches simulated within 1 um and 1 mN, on every "
+          "supported OpenHaptics release",
           "[phantom][flat_wall]") {
+  const char* release = GENERATE(from_range(kSupportedReleases));
+  INFO("HD_VERSION " << release);
   const Scene simulated = load_scene(haptic::test::scene_path("flat_wall.json"));
   const std::vector<std::string> overrides{"device.plugin=phantom"};
   const Scene phantom = load_scene(haptic::test::scene_path("flat_wall.json"), overrides);
@@ -69,6 +72,7 @@ TEST_CASE("phantom: flat wall on the stand-in matches simulated within 1 um and 
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
+  s.standin_set_release(release);
   const auto env = use_standin();
   auto tip = haptic::test::registry().create_device(simulated.device, device_context(simulated));
   tip->open();

@@ -188,6 +188,10 @@ HDstring hdGetString(HDenum pname) {
   switch (pname) {
     case HD_DEVICE_MODEL_TYPE: return "PHANToM Premium 1.5 (haptic stand-in)";
     case HD_DEVICE_SERIAL_NUMBER: return "STANDIN-0001";
+    case HD_VERSION:
+      if (d.release_set) return d.release.c_str();
+      d.push_error(HD_INVALID_ENUM);
+      return nullptr;
     default: d.push_error(HD_INVALID_ENUM); return nullptr;
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 
 namespace standin {
 
@@ -18,6 +19,9 @@ void StandinDevice::reset() {
   std::lock_guard lock(mutex);
   // A Phantom Premium 1.5's nominal figures (vendor data sheet).
   device_name = "Default PHANToM";
+  const char* wanted = std::getenv("HAPTIC_STANDIN_HD_RELEASE");
+  release = wanted && *wanted ? wanted : "3.30";  // the headers' numbering: HD_VERSION_MINOR_NUMBER 30
+  release_set = true;
   max_force_N = 8.5;
   continuous_force_N = 1.4;
   max_stiffness_N_per_mm = 3.5;

@@ -49,6 +49,10 @@ class StandinDevice {
 
   // Configuration (hooks).
   std::string device_name;
+  // The OpenHaptics release played: what hdGetString(HD_VERSION) answers;
+  // unset, it fails with HD_INVALID_ENUM.
+  std::string release;
+  bool release_set = true;
   double max_force_N = 0, continuous_force_N = 0;
   double max_stiffness_N_per_mm = 0, max_damping_N_s_per_mm = 0;
   std::vector<unsigned long> rates_hz;

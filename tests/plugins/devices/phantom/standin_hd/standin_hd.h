@@ -2,7 +2,12 @@
  * Phantom: the HD functions the phantom plugin uses, with the vendor's names,
  * signatures and constant values, backed by a small mass-damper simulation
  * and a scheduler thread of its own; plus standin_* hooks for tests to shape
- * the device and inject faults. Units as the HD's: mm, mm/s, N. */
+ * the device and inject faults. Units as the HD's: mm, mm/s, N.
+ *
+ * It plays an OpenHaptics release: HD_VERSION answers it (the releases the
+ * plugin supports share these declarations). Declared without OpenHaptics'
+ * stdcall attribute, which x86-64 ignores: like the plugin, right on x86-64
+ * only (the plugin refuses to build for 32-bit x86). */
 #pragma once
 
 #define STANDIN_API __attribute__((visibility("default")))
@@ -131,7 +136,12 @@ STANDIN_API HDSchedulerHandle hdScheduleAsynchronous(HDSchedulerCallback pCallba
 STANDIN_API void hdUnschedule(HDSchedulerHandle hHandle);
 
 /* Test hooks. */
-STANDIN_API void standin_reset(void); /* back to a fresh, closed device */
+/* Back to a fresh, closed device, playing the OpenHaptics release in
+ * $HAPTIC_STANDIN_HD_RELEASE, else "3.30". */
+STANDIN_API void standin_reset(void);
+/* What hdGetString(HD_VERSION) answers from now on ("3.30", "3.4.0", any
+ * text); null: it fails with HD_INVALID_ENUM. */
+STANDIN_API void standin_set_release(const char* release);
 /* The error `code` is raised at the hdEndFrame `after_frames` frames from
  * now (0 = the next one); the device then switches its forces off. */
 STANDIN_API void standin_inject_error(HDerror code, unsigned long after_frames);

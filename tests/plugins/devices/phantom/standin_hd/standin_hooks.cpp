@@ -35,6 +35,12 @@ void standin_set_calibration_styles(HDint styles) {
   dev().calibration_styles = styles;
 }
 
+void standin_set_release(const char* release) {
+  std::lock_guard lock(dev().mutex);
+  dev().release_set = release != nullptr;
+  dev().release = release ? release : "";
+}
+
 void standin_set_device_name(const char* name) {
   std::lock_guard lock(dev().mutex);
   dev().device_name = name ? name : "";
