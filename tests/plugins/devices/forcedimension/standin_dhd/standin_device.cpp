@@ -5,7 +5,12 @@
 
 namespace standin {
 namespace {
-thread_local int t_last_error = DHD_NO_ERROR;  // the DHD keeps its last error per thread
+// The DHD keeps its last error per thread. Static TLS (initial-exec), not
+// the dynamic TLS a dlopened library gets by default: the ASan runtime of
+// gcc 12 mis-tracks dynamic TLS blocks on glibc 2.36 and LeakSanitizer can
+// crash scanning them at exit ("Tracer caught signal 11", depending on the
+// memory layout).
+__attribute__((tls_model("initial-exec"))) thread_local int t_last_error = DHD_NO_ERROR;
 }
 
 void set_error(int code) { t_last_error = code; }
