@@ -12,6 +12,8 @@
 namespace haptic::plugins::forcedimension {
 namespace {
 
+constexpr double kPlausibleMaxForce_N[2] = {0.01, 1000.0};  // the warning below says these
+
 double lower_limit(double profile, double device) {
   if (!(device > 0.0)) return profile;
   if (!(profile > 0.0)) return device;
@@ -152,8 +154,15 @@ void ForceDimensionDevice::read_identity_and_limits() {
   }
   nominal_.has_wrist = lib_->hasWrist(id());
   // dhdGetMaxForce: the SDK's current force limit in N; negative = no limit.
+  // A limit no device could have (a denormal, 1e300) is a broken answer:
+  // taken as the limit, its clamp could round above it. The profile's stands.
   const double max = lib_->getMaxForce(id());
-  if (std::isfinite(max) && max > 0.0) nominal_.max_force_N = max;
+  if (max >= kPlausibleMaxForce_N[0] && max <= kPlausibleMaxForce_N[1])
+    nominal_.max_force_N = max;
+  else if (max > 0.0)
+    warn("forcedimension: device " + display_name() + " reported a force limit of " + std::to_string(max) +
+         " N (dhdGetMaxForce), outside the 0.01-1000 N of any device: ignored, the profile's "
+         "limit stands");
 
   // The device's own facts win; the profile fills what the DHD does not
   // report. For force limits the lower of profile and device wins: never
@@ -175,13 +184,12 @@ namespace {
 // dhdSetWatchdog is in the SDK's expert section: without expert mode the SDK
 // refuses it (DHD_ERROR_EXPERT_MODE_DISABLED). Expert mode is process-wide
 // and cannot be queried, so it is on for the one call and off again after,
-// whatever happens: nothing of the plugin runs in expert mode otherwise.
+// whatever happens (a failed dhdEnableExpertMode included: the SDK's state
+// is then unknown): nothing of the plugin runs in expert mode otherwise.
 class ExpertModeScope {
  public:
   explicit ExpertModeScope(const DhdLibrary& lib) : lib_(lib), on_(lib.enableExpertMode() >= 0) {}
-  ~ExpertModeScope() {
-    if (on_) lib_.disableExpertMode();
-  }
+  ~ExpertModeScope() { lib_.disableExpertMode(); }
   ExpertModeScope(const ExpertModeScope&) = delete;
   ExpertModeScope& operator=(const ExpertModeScope&) = delete;
   bool on() const { return on_; }

@@ -25,6 +25,7 @@ struct Standin {
   STANDIN_HOOK(standin_set_release);
   STANDIN_HOOK(standin_status_entries);
   STANDIN_HOOK(standin_expert_mode);
+  STANDIN_HOOK(standin_fail_expert_mode);
   STANDIN_HOOK(standin_watchdog_refusals);
   STANDIN_HOOK(standin_set_device_count);
   STANDIN_HOOK(standin_set_device);

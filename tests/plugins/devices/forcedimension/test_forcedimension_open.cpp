@@ -2,6 +2,9 @@
 // stand-in libdhd.so: by index, by serial, the errors, and the limits.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include "dhd_error_table.hpp"
 #include "haptic/errors.hpp"
 #include "test_paths.hpp"
@@ -161,6 +164,16 @@ TEST_CASE("forcedimension: the lower of the profile's and the device's force lim
     device.open();
     CHECK(std::isnan(device.nominal().max_force_N));
     CHECK(device.info().max_force_N == Approx(8.0));
+  }
+  for (const double broken : {4.9e-324, 1e300, std::numeric_limits<double>::infinity()}) {
+    INFO("dhdGetMaxForce = " << broken);
+    s.standin_set_max_force(0, broken);  // no device's limit: the profile's stands
+    ForceDimensionDevice device(settings(8.0));
+    device.open();
+    CHECK(std::isnan(device.nominal().max_force_N));
+    CHECK(device.info().max_force_N == Approx(8.0));
+    REQUIRE(device.warnings().size() == 1);
+    CHECK_THAT(device.warnings().front(), Contains("outside the 0.01-1000 N of any device: ignored"));
   }
   {
     s.standin_set_max_force(0, -1.0);  // neither gives one: refuse to run

@@ -26,6 +26,8 @@ TEST_CASE("forcedimension: every supported SDK release: status polls fit its sta
   config.watchdog_s = 0.0;  // this test is about the status array only
   ForceDimensionDevice device(config);
   device.open();
+  CHECK(device.nominal().sdk_release == r.release);  // what open() found, and its status length
+  CHECK(device.nominal().status_entries == r.status_entries);
   device.enable_forces();
   // Ten status polls, each writing the release's whole array.
   const int ticks = 10 * static_cast<int>(ForceDimensionDevice::kStatusPollTicks);
@@ -143,6 +145,23 @@ TEST_CASE("forcedimension: DHD_ERROR_NO_REGULATION (22), from SDK 3.10.0, is nam
   CHECK_THAT(device.last_error(), Contains("dhdSetForce failed: DHD_ERROR_NO_REGULATION (22)") &&
                                       Contains("[DHD: no regulation (stand-in)]") &&
                                       Contains("Forces were switched off"));
+}
+
+TEST_CASE("forcedimension: a failed dhdEnableExpertMode stops enable_forces and leaves expert mode off",
+          "[forcedimension][releases]") {
+  auto& s = fresh_standin();
+  const auto env = use_standin();
+  ForceDimensionDevice device(settings());
+  device.open();
+  s.standin_fail_expert_mode(DHD_ERROR_NOT_AVAILABLE);
+  CHECK_THROWS_WITH(device.enable_forces(),
+                    Contains("turning on the SDK's expert mode (dhdEnableExpertMode), which "
+                             "dhdSetWatchdog needs, failed") &&
+                        Contains("DHD_ERROR_NOT_AVAILABLE") && Contains("Set device.watchdog = 0"));
+  CHECK(s.standin_expert_mode() == 0);  // turned off even so: the SDK's state was unknown
+  CHECK(s.standin_forces_enabled(0) == 0);
+  CHECK(s.standin_watchdog(0) == -1);
+  CHECK(s.output_force().norm() == 0.0);
 }
 
 TEST_CASE("forcedimension: expert mode is never used without a watchdog to set",

@@ -1,6 +1,5 @@
 // The plugin's tables of what differs between SDK releases: the status
-// array lengths and the supported range, the device types, and the release
-// each open reports.
+// array lengths and the supported range, and the device types.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -13,19 +12,6 @@
 using namespace haptic;
 using namespace haptic::test::forcedimension;
 using Catch::Matchers::Contains;
-
-TEST_CASE("forcedimension: open() reports the SDK release it found and its status length",
-          "[forcedimension][releases]") {
-  const SupportedRelease r = GENERATE(from_range(kSupportedReleases));
-  INFO("SDK " << r.release);
-  auto& s = fresh_standin();
-  REQUIRE(s.standin_set_release(r.release) == 0);
-  const auto env = use_standin();
-  ForceDimensionDevice device(settings());
-  device.open();
-  CHECK(device.nominal().sdk_release == r.release);
-  CHECK(device.nominal().status_entries == r.status_entries);
-}
 
 TEST_CASE("forcedimension: the newer device types are known, an unknown one is warned about",
           "[forcedimension][releases]") {

@@ -238,9 +238,12 @@ int dhdSetWatchdog(unsigned char val, char ID) {
 
 int dhdEnableExpertMode(void) {
   const auto l = lock();
-  Standin::instance().expert_mode = true;
-  standin::set_error(DHD_NO_ERROR);
-  return 0;
+  auto& s = Standin::instance();
+  s.expert_mode = true;
+  const int code = s.fail_expert_mode;
+  s.fail_expert_mode = DHD_NO_ERROR;
+  standin::set_error(code);
+  return code == DHD_NO_ERROR ? 0 : -1;
 }
 
 int dhdDisableExpertMode(void) {

@@ -31,6 +31,7 @@ void Standin::reset() {
     devices[i].serial = 11001 + i;
   }
   expert_mode = false;
+  fail_expert_mode = DHD_NO_ERROR;
   watchdog_refusals = 0;
   release = default_release();
   // A test set up for a release this build cannot play must not pass by

@@ -57,6 +57,7 @@ struct Standin {
   double backend_period_s = 1e-3;
   Release release;              // the SDK release played
   bool expert_mode = false;     // process-wide, as the SDK's
+  int fail_expert_mode = DHD_NO_ERROR;
   unsigned long watchdog_refusals = 0;
 };
 

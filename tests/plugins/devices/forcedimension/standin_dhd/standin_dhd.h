@@ -91,6 +91,9 @@ STANDIN_API void standin_reset(void);
 STANDIN_API int standin_set_release(const char* release);
 STANDIN_API int standin_status_entries(void); /* what dhdGetStatus writes now */
 STANDIN_API int standin_expert_mode(void);    /* 1 while expert mode is on */
+/* The next dhdEnableExpertMode fails with `code`, yet turns expert mode on
+ * (a failed call leaves the SDK's state unknown). */
+STANDIN_API void standin_fail_expert_mode(int code);
 /* dhdSetWatchdog calls refused for want of expert mode. */
 STANDIN_API unsigned long standin_watchdog_refusals(void);
 STANDIN_API void standin_set_device_count(int count); /* 0..8; new ones are omega.3s */

@@ -43,6 +43,11 @@ int standin_expert_mode(void) {
   return Standin::instance().expert_mode ? 1 : 0;
 }
 
+void standin_fail_expert_mode(int code) {
+  const auto l = lock();
+  Standin::instance().fail_expert_mode = code;
+}
+
 unsigned long standin_watchdog_refusals(void) {
   const auto l = lock();
   return Standin::instance().watchdog_refusals;
