@@ -1,5 +1,5 @@
 # Fuzz targets (fuzz_target.hpp): the scene path, the unit parser, the OBJ
-# and STL loaders and the OpenHaptics boundary.
+# and STL loaders, and the OpenHaptics and Force Dimension boundaries.
 # - Every build: fuzz_replay_<name> runs each target over its seeds and over
 #   regressions/<name>/ (every input that ever broke it).
 # - -DHAPTIC_FUZZ=ON (clang, with ASan and UBSan): the targets are libFuzzer
@@ -9,15 +9,22 @@ set(HAPTIC_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz_<name> test searches
 
 # The scripted libHD.so of the OpenHaptics boundary target.
 add_library(haptic_fuzz_scripted_hd SHARED scripted_hd/scripted_hd.cpp)
-target_include_directories(haptic_fuzz_scripted_hd PRIVATE
+target_include_directories(haptic_fuzz_scripted_hd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/scripted_hd ${PROJECT_SOURCE_DIR}/tests/plugins/devices/phantom/standin_hd)
 set_target_properties(haptic_fuzz_scripted_hd PROPERTIES OUTPUT_NAME HD
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scripted_hd")
+# The scripted libdhd.so of the Force Dimension boundary target.
+add_library(haptic_fuzz_scripted_dhd SHARED scripted_dhd/scripted_dhd.cpp)
+target_include_directories(haptic_fuzz_scripted_dhd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/scripted_dhd ${PROJECT_SOURCE_DIR}/tests/plugins/devices/forcedimension/standin_dhd)
+set_target_properties(haptic_fuzz_scripted_dhd PROPERTIES OUTPUT_NAME dhd
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scripted_dhd")
 if(HAPTIC_FUZZ)
-  # It plays the vendor's C library, which carries no C++ function type
-  # signatures: calls into it through the plugin's own declarations
-  # (hd_api.hpp) are what the real libHD.so gets.
+  # They play the vendors' C libraries, which carry no C++ function type
+  # signatures: calls into them through the plugins' own declarations
+  # (hd_api.hpp, dhd_api.hpp) are what the real libraries get.
   target_compile_options(haptic_fuzz_scripted_hd PRIVATE -fno-sanitize=function)
+  target_compile_options(haptic_fuzz_scripted_dhd PRIVATE -fno-sanitize=function)
 endif()
 
 # Seeds: copies, so that a target sees only inputs of its kind. Small ones:
@@ -38,7 +45,7 @@ file(GLOB_RECURSE _scene_seeds CONFIGURE_DEPENDS
 haptic_fuzz_seeds(scene ${_scene_seeds})
 file(GLOB _obj_seeds CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/obj/*")
 haptic_fuzz_seeds(obj ${_obj_seeds} "${PROJECT_SOURCE_DIR}/tests/fixtures/scenes/loader/meshes/tetra.obj")
-foreach(_name units stl hd_boundary)
+foreach(_name units stl hd_boundary dhd_boundary)
   file(GLOB _files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_name}/*")
   haptic_fuzz_seeds(${_name} ${_files})
 endforeach()
@@ -98,8 +105,13 @@ haptic_add_fuzz_target(NAME obj SOURCES mesh_loader_fuzz.cpp DICT dictionaries/o
   LIBRARIES haptic_collision_bullet_static DEFINITIONS HAPTIC_FUZZ_MESH_SUFFIX=".obj")
 haptic_add_fuzz_target(NAME stl SOURCES mesh_loader_fuzz.cpp DICT dictionaries/stl.dict
   LIBRARIES haptic_collision_bullet_static DEFINITIONS HAPTIC_FUZZ_MESH_SUFFIX=".stl")
-haptic_add_fuzz_target(NAME hd_boundary SOURCES hd_boundary_fuzz.cpp
+haptic_add_fuzz_target(NAME hd_boundary SOURCES hd_boundary_fuzz.cpp vendor_boundary.cpp
   LIBRARIES haptic_device_phantom_static haptic_collision_bullet_static haptic_stabilizer_none_static
   DEFINITIONS HAPTIC_FUZZ_SCRIPTED_HD="$<TARGET_FILE:haptic_fuzz_scripted_hd>"
   DEPENDS haptic_fuzz_scripted_hd)
 target_include_directories(fuzz_hd_boundary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scripted_hd)
+haptic_add_fuzz_target(NAME dhd_boundary SOURCES dhd_boundary_fuzz.cpp vendor_boundary.cpp
+  LIBRARIES haptic_device_forcedimension_static haptic_collision_bullet_static haptic_stabilizer_none_static
+  DEFINITIONS HAPTIC_FUZZ_SCRIPTED_DHD="$<TARGET_FILE:haptic_fuzz_scripted_dhd>"
+  DEPENDS haptic_fuzz_scripted_dhd)
+target_include_directories(fuzz_dhd_boundary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scripted_dhd)

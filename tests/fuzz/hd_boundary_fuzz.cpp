@@ -1,34 +1,27 @@
 // The OpenHaptics boundary: the phantom plugin driven by a libHD.so whose
-// every answer comes from the input (scripted_hd/). The flat-wall scene runs
-// on it through the engine for up to 300 servo frames. Whatever the HD says,
-//  - open() either succeeds or throws DeviceError, and a failed open leaves
-//    the device closed with forces off;
-//  - every force set in a frame is finite and within the device's peak;
-//  - a frame that handed out a non-finite position or velocity, or an error
-//    code, before its force was set, sets zero; so does every frame after the
-//    engine has stopped, and every frame whose position is outside the
-//    workspace;
+// every answer comes from the input (scripted_hd/), its OpenHaptics release
+// (HD_VERSION) included. The flat-wall scene runs on it through the engine
+// for up to 300 servo frames. Whatever the HD says,
+//  - open() either succeeds or throws DeviceError (a release the plugin does
+//    not support among the reasons), and a failed open leaves the device
+//    closed with forces off;
+//  - every frame keeps vendor_boundary.hpp's invariants (a frame that
+//    handed out a non-finite position or velocity, or an error code, before
+//    its force was set, sets zero force);
 //  - the plugin never misuses the API (a force outside a frame, a callback
 //    left scheduled at hdDisableDevice, ...);
 //  - after stop() the device is closed, the scheduler stopped, forces off.
-#include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <string>
 #include <typeinfo>
 
 #include <boost/dll/shared_library.hpp>
 
 #include "fuzz_target.hpp"
-#include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
-#include "haptic/registry.hpp"
-#include "haptic/scene.hpp"
 #include "scripted_hd.h"
+#include "vendor_boundary.hpp"
 
 namespace haptic::plugins::phantom { const haptic::PluginDescriptor* descriptor(); }
-namespace haptic::plugins::bullet { const haptic::PluginDescriptor* descriptor(); }
-namespace haptic::plugins::none { const haptic::PluginDescriptor* descriptor(); }
 
 namespace {
 
@@ -49,16 +42,6 @@ struct ScriptedHd {
   }
 };
 
-const haptic::Scene& scene() {
-  static const haptic::Scene s = [] {
-    const std::string overrides[] = {"device.plugin=phantom",
-                                     std::string("device.library=") + HAPTIC_FUZZ_SCRIPTED_HD};
-    return haptic::load_scene(std::filesystem::path(HAPTIC_FUZZ_SOURCE_DIR) / "scenes/flat_wall.json",
-                              overrides);
-  }();
-  return s;
-}
-
 bool servo_tick(void* engine) noexcept { return static_cast<haptic::Engine*>(engine)->tick(1e-3); }
 
 void check_closed(const ScriptedHdReport& r, const char* after) {
@@ -69,36 +52,14 @@ void check_closed(const ScriptedHdReport& r, const char* after) {
 }
 
 void run(const ScriptedHd& hd, haptic::Engine& engine) {
-  bool stopped = false;
+  haptic::fuzz::ServoFrameChecker checker;
   for (int frame = 0; frame < kFrames; ++frame) {
     const int ran = hd.servo_frame();
     const ScriptedHdReport r = hd.report();
     if (r.misuse[0]) finding(std::string("API misuse: ") + r.misuse);
     if (ran == 0) break;
-    if (r.frame_force_set) {
-      const haptic::DeviceInfo& info = engine.device().info();
-      const Eigen::Vector3d f(r.frame_force_N[0], r.frame_force_N[1], r.frame_force_N[2]);
-      const Eigen::Vector3d p = Eigen::Vector3d(r.frame_position_mm[0], r.frame_position_mm[1],
-                                                r.frame_position_mm[2]) * 1e-3;
-      const double margin = engine.safety().options().workspace_margin_m;
-      const bool outside = !p.allFinite() ||
-                           (p.array() < info.workspace_min_m.array() - margin).any() ||
-                           (p.array() > info.workspace_max_m.array() + margin).any();
-      const std::string at = " (frame " + std::to_string(frame) + ")";
-      if (!f.allFinite()) finding("a non-finite force reached the HD" + at);
-      if (f.norm() > info.max_force_N * (1 + 1e-12))
-        finding("a force of " + std::to_string(f.norm()) + " N reached a device of peak " +
-                std::to_string(info.max_force_N) + " N" + at);
-      if (!f.isZero(0.0)) {
-        if (r.frame_poisoned) finding("a force was sent in a frame with a poisoned reading" + at);
-        if (stopped) finding("a force was sent after the engine had stopped" + at);
-        if (outside) finding("a force was sent with the handle outside the workspace" + at);
-      }
-    }
-    if (!engine.running()) {
-      if (engine.fault().empty()) finding("the engine stopped without saying why");
-      stopped = true;
-    }
+    // The HD's axes are the engine's; its positions are in mm.
+    checker.after_frame(haptic::fuzz::engine_frame(r.frame, Eigen::Matrix3d::Identity(), 1e-3), engine);
   }
 }
 
@@ -106,22 +67,15 @@ void run(const ScriptedHd& hd, haptic::Engine& engine) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Never unloaded: its state must outlive the plugin's last call at exit.
-  static const ScriptedHd& hd = [] () -> const ScriptedHd& {
-    // The plugin's warnings (a refused rate, an unreported serial number)
-    // would flood the log; findings go to stderr itself, not std::cerr.
-    if (!std::getenv("HAPTIC_FUZZ_VERBOSE")) std::cerr.rdbuf(nullptr);
+  static const ScriptedHd& hd = []() -> const ScriptedHd& {
+    haptic::fuzz::mute_plugin_messages();
     return *new ScriptedHd;
   }();
+  static const haptic::Scene scene = haptic::fuzz::flat_wall_on("phantom", HAPTIC_FUZZ_SCRIPTED_HD);
   hd.begin(data, size);
   try {
-    haptic::PluginRegistry registry(std::vector<std::filesystem::path>{});
-    registry.register_static(&haptic::plugins::phantom::descriptor);
-    registry.register_static(&haptic::plugins::bullet::descriptor);
-    registry.register_static(&haptic::plugins::none::descriptor);
-    auto engine = haptic::Engine::from_scene(scene(), registry);
-    try {
-      engine->start();
-    } catch (const haptic::DeviceError&) {
+    auto engine = haptic::fuzz::boundary_engine(scene, &haptic::plugins::phantom::descriptor);
+    if (!haptic::fuzz::started(*engine)) {
       check_closed(hd.report(), "a failed open");
       return 0;
     }
@@ -133,6 +87,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       return 0;
     }
     run(hd, *engine);
+    if (!engine->fault().empty()) haptic::fuzz::note("stopped: " + engine->fault());
     engine->device().stop_scheduler();
     engine->stop();
     check_closed(hd.report(), "stop()");

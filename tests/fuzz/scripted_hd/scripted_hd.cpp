@@ -6,14 +6,17 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "script_reader.hpp"
+#include "scripted_frame.h"
 #include "standin_hd.h"
 
 namespace {
+
+using haptic::fuzz::Pick;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -27,8 +30,12 @@ constexpr std::array<HDerror, 22> kErrors = {
     HD_FORCE_ERROR, HD_DEVICE_FAULT, HD_DEVICE_ALREADY_INITIATED, HD_COMM_ERROR,
     HD_COMM_CONFIG_ERROR, HD_TIMER_ERROR, HD_ILLEGAL_BEGIN, HD_ILLEGAL_END, HD_FRAME_ERROR,
     HD_INVALID_PRIORITY, HD_SCHEDULER_FULL, HD_INVALID_LICENSE, 0xFFFF};
-
-enum class Pick { nominal, special, raw };
+// HD_VERSION of a healthy device: the release its control byte picks, the
+// first (control byte 0) the one the plugin was checked against; some the
+// plugin supports, some it refuses, some in other spellings.
+constexpr std::array<const char*, 12> kReleases = {
+    "3.30", "3.00", "3.4.0", "3.5.0", "3.3", "3.30.0", "OpenHaptics 3.30", "3.30 build 66",
+    "2.0", "3.60", "4.0.1", "3.x"};
 
 struct Callback {
   HDSchedulerCallback function;
@@ -37,8 +44,7 @@ struct Callback {
 };
 
 struct Hd {
-  std::vector<uint8_t> script;
-  size_t at = 0;
+  haptic::fuzz::ScriptReader in;
   HHD handle = HD_INVALID_HANDLE;
   bool open = false;
   bool scheduler = false;
@@ -48,28 +54,8 @@ struct Hd {
   std::vector<Callback> callbacks;
   HDSchedulerHandle next_handle = 1;
   unsigned long long frames = 0;
-  double frame_force[3] = {0, 0, 0};
-  bool frame_force_set = false;
-  bool frame_poisoned = false;
-  double frame_position[3] = {0, 0, 0};
+  ScriptedFrame frame{};  // the last servo frame's
   std::string misuse;
-  std::string text;  // the last string answer, kept alive for the caller
-
-  uint8_t byte() { return at < script.size() ? script[at++] : 0; }
-  Pick pick() {
-    const uint8_t c = byte();
-    return c < 0xC0 ? Pick::nominal : c < 0xE0 ? Pick::special : Pick::raw;
-  }
-  template <class T>
-  T raw() {
-    T v{};
-    const size_t n = std::min(sizeof(T), script.size() - std::min(at, script.size()));
-    std::memcpy(&v, script.data() + at, n);
-    at += n;
-    return v;
-  }
-  template <class T, size_t N>
-  T special(const std::array<T, N>& table) { return table[byte() % N]; }
 
   void misused(const std::string& what) {
     if (misuse.empty()) misuse = what;
@@ -126,14 +112,14 @@ extern "C" {
 void scripted_hd_begin(const uint8_t* script, size_t size) {
   Hd& d = hd();
   d = Hd{};
-  if (size > 0) d.script.assign(script, script + size);
+  if (size > 0) d.in.reset(script, size);
 }
 
 int scripted_hd_servo_frame(void) {
   Hd& d = hd();
-  d.frame_force_set = false;
-  d.frame_poisoned = false;
-  d.frame_force[0] = d.frame_force[1] = d.frame_force[2] = 0.0;
+  const double position[3] = {d.frame.position[0], d.frame.position[1], d.frame.position[2]};
+  d.frame = ScriptedFrame{};
+  std::copy(position, position + 3, d.frame.position);  // kept until a frame reads one
   if (!d.scheduler) return 0;
   int ran = 0;
   d.in_servo_frame = true;
@@ -161,21 +147,14 @@ void scripted_hd_report(ScriptedHdReport* out) {
   out->force_output = d.force_output;
   out->callbacks_scheduled = static_cast<int>(d.callbacks.size());
   out->frames = d.frames;
-  std::copy(d.frame_force, d.frame_force + 3, out->frame_force_N);
-  out->frame_force_set = d.frame_force_set;
-  out->frame_poisoned = d.frame_poisoned;
-  std::copy(d.frame_position, d.frame_position + 3, out->frame_position_mm);
+  out->frame = d.frame;
   std::snprintf(out->misuse, sizeof out->misuse, "%s", d.misuse.c_str());
 }
 
 HHD hdInitDevice(HDstring) {
   Hd& d = hd();
   if (d.open) d.misused("hdInitDevice on a device that is already open");
-  switch (d.pick()) {
-    case Pick::nominal: d.handle = 1; break;
-    case Pick::special: d.handle = d.special(std::array<HHD, 3>{HD_INVALID_HANDLE, 0, 2}); break;
-    case Pick::raw: d.handle = d.raw<HHD>(); break;
-  }
+  d.handle = d.in.answer<HHD>(1, std::array<HHD, 3>{HD_INVALID_HANDLE, 0, 2});
   d.open = d.handle != HD_INVALID_HANDLE;
   return d.handle;
 }
@@ -210,29 +189,26 @@ void hdEndFrame(HHD h) {
 HDErrorInfo hdGetError(void) {
   Hd& d = hd();
   HDErrorInfo e{HD_SUCCESS, 0, d.handle};
-  switch (d.pick()) {
+  switch (d.in.pick()) {
     case Pick::nominal: break;
-    case Pick::special: e.errorCode = d.special(kErrors); break;
+    case Pick::special: e.errorCode = d.in.special(kErrors); break;
     case Pick::raw:
-      e.errorCode = d.raw<HDerror>();
-      e.internalErrorCode = d.raw<int>();
+      e.errorCode = d.in.raw<HDerror>();
+      e.internalErrorCode = d.in.raw<int>();
       break;
   }
-  if (e.errorCode != HD_SUCCESS && d.in_servo_frame && !d.frame_force_set) d.frame_poisoned = true;
+  if (e.errorCode != HD_SUCCESS && d.in_servo_frame && !d.frame.force_set) d.frame.poisoned = 1;
   return e;
 }
 
 HDstring hdGetErrorString(HDerror) {
   Hd& d = hd();
-  switch (d.pick()) {
+  switch (d.in.pick()) {
     case Pick::nominal: return "scripted HD error";
     case Pick::special: return nullptr;
     case Pick::raw: break;
   }
-  const size_t n = d.byte() % 64;
-  d.text.assign(n, '\0');
-  for (char& c : d.text) c = static_cast<char>(d.byte());
-  return d.text.c_str();
+  return d.in.raw_text();
 }
 
 void hdEnable(HDenum cap) {
@@ -247,49 +223,28 @@ void hdGetDoublev(HDenum pname, HDdouble* params) {
   Hd& d = hd();
   const bool reading = pname == HD_CURRENT_POSITION || pname == HD_CURRENT_VELOCITY;
   for (int i = 0; i < element_count(pname); ++i) {
-    double v = nominal_double(pname, i);
-    switch (d.pick()) {
-      case Pick::nominal: break;
-      case Pick::special: v = d.special(kSpecialDoubles); break;
-      case Pick::raw: v = d.raw<double>(); break;
-    }
+    const double v = d.in.answer(nominal_double(pname, i), kSpecialDoubles);
     params[i] = v;
-    if (reading && !std::isfinite(v) && d.in_servo_frame && !d.frame_force_set) d.frame_poisoned = true;
-    if (pname == HD_CURRENT_POSITION && i < 3 && d.in_servo_frame) d.frame_position[i] = v;
+    if (reading && !std::isfinite(v) && d.in_servo_frame && !d.frame.force_set) d.frame.poisoned = 1;
+    if (pname == HD_CURRENT_POSITION && i < 3 && d.in_servo_frame) d.frame.position[i] = v;
   }
 }
 
 void hdGetIntegerv(HDenum pname, HDint* params) {
-  Hd& d = hd();
-  int v = nominal_int(pname);
-  switch (d.pick()) {
-    case Pick::nominal: break;
-    case Pick::special: v = d.special(kSpecialInts); break;
-    case Pick::raw: v = d.raw<int>(); break;
-  }
-  params[0] = v;
+  params[0] = hd().in.answer(nominal_int(pname), kSpecialInts);
 }
 
 HDstring hdGetString(HDenum pname) {
-  Hd& d = hd();
-  switch (d.pick()) {
-    case Pick::nominal:
-      return pname == HD_DEVICE_MODEL_TYPE ? "PHANToM Premium 1.5"
-             : pname == HD_DEVICE_SERIAL_NUMBER ? "SCRIPTED-1"
-                                                : "";
-    case Pick::special:
-      switch (d.byte() % 4) {
-        case 0: return nullptr;
-        case 1: return "";
-        case 2: d.text.assign(300, 'x'); return d.text.c_str();
-        default: return "\xff\xfe not UTF-8 \xc3";
-      }
-    case Pick::raw: break;
+  static constexpr const char* kModel[] = {"PHANToM Premium 1.5"};
+  static constexpr const char* kSerial[] = {"SCRIPTED-1"};
+  static constexpr const char* kOther[] = {""};
+  auto& in = hd().in;
+  switch (pname) {
+    case HD_VERSION: return in.text(kReleases);
+    case HD_DEVICE_MODEL_TYPE: return in.text(kModel);
+    case HD_DEVICE_SERIAL_NUMBER: return in.text(kSerial);
+    default: return in.text(kOther);
   }
-  const size_t n = d.byte() % 64;
-  d.text.assign(n, '\0');
-  for (char& c : d.text) c = static_cast<char>(d.byte());
-  return d.text.c_str();
 }
 
 void hdSetDoublev(HDenum pname, const HDdouble* params) {
@@ -297,21 +252,15 @@ void hdSetDoublev(HDenum pname, const HDdouble* params) {
   if (pname != HD_CURRENT_FORCE) return;
   if (d.frame_depth == 0) d.misused("HD_CURRENT_FORCE set outside hdBeginFrame/hdEndFrame");
   if (d.in_servo_frame) {
-    std::copy(params, params + 3, d.frame_force);
-    d.frame_force_set = true;
+    std::copy(params, params + 3, d.frame.force);
+    d.frame.force_set = 1;
   }
 }
 
 HDenum hdCheckCalibration(void) {
-  Hd& d = hd();
-  switch (d.pick()) {
-    case Pick::nominal: return HD_CALIBRATION_OK;
-    case Pick::special:
-      return d.special(std::array<HDenum, 4>{HD_CALIBRATION_NEEDS_UPDATE,
-                                             HD_CALIBRATION_NEEDS_MANUAL_INPUT, 0, 0xFFFFFFFF});
-    case Pick::raw: return d.raw<HDenum>();
-  }
-  return HD_CALIBRATION_OK;
+  return hd().in.answer<HDenum>(HD_CALIBRATION_OK, std::array<HDenum, 4>{HD_CALIBRATION_NEEDS_UPDATE,
+                                                                       HD_CALIBRATION_NEEDS_MANUAL_INPUT, 0,
+                                                                       0xFFFFFFFF});
 }
 
 void hdUpdateCalibration(HDenum) {}

@@ -5,9 +5,11 @@
  * same run. The HD functions are those of tests/plugins/devices/phantom/
  * standin_hd/standin_hd.h (the vendor's names, signatures and constants).
  *
- * The script: each answer reads one control byte c (0 once the script is
- * used up, so a short script is a healthy device):
- *   c <  0xC0  the answer a healthy Premium 1.5 would give;
+ * The script (../script_reader.hpp): each answer reads one control byte c
+ * (0 once the script is used up, so a short script is a healthy device):
+ *   c <  0xC0  the answer a healthy Premium 1.5 would give; for HD_VERSION,
+ *              the OpenHaptics release c picks (c = 0: "3.30"; others the
+ *              plugin supports, refuses, or reads in another spelling);
  *   c <  0xE0  a special value (NaN, +-Inf, +-0, +-1e300, a denormal, a
  *              huge or negative number; an error code; NULL) picked by the
  *              next byte;
@@ -18,6 +20,8 @@
 
 #include <stddef.h>
 #include <stdint.h>
+
+#include "scripted_frame.h"
 
 #define SCRIPTED_HD_API __attribute__((visibility("default")))
 
@@ -31,13 +35,10 @@ typedef struct {
   int force_output;          /* hdEnable(HD_FORCE_OUTPUT) and not disabled since */
   int callbacks_scheduled;   /* asynchronous ones */
   unsigned long long frames; /* servo frames run by scripted_hd_servo_frame() */
-  /* The last servo frame: the force it set (HD_CURRENT_FORCE, N), whether
-   * it set one, and whether it handed out a poisoned reading (a position or
-   * velocity that is not finite, or an error code, during the frame). */
-  double frame_force_N[3];
-  int frame_force_set;
-  int frame_poisoned;
-  double frame_position_mm[3]; /* the position it handed out */
+  /* The last servo frame: the force it set (HD_CURRENT_FORCE, N), the
+   * position it handed out (mm), and whether it handed out a poisoned
+   * reading (a position or velocity that is not finite, or an error code). */
+  ScriptedFrame frame;
   /* The first misuse of the API, e.g. a force set outside a frame ("" if none). */
   char misuse[160];
 } ScriptedHdReport;
