@@ -11,6 +11,7 @@
 
 #include "fuzz_target.hpp"
 #include "haptic/scene_builder.hpp"
+#include "haptic/simulator.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/registry.hpp"
@@ -54,16 +55,17 @@ void run(const haptic::Scene& loaded) {
 #define HAPTIC_FUZZ_REGISTER(name) registry.register_static(&haptic::plugins::name::descriptor);
   HAPTIC_FUZZ_PLUGINS(HAPTIC_FUZZ_REGISTER)
 
-  std::unique_ptr<haptic::Rig> rig;
+  std::unique_ptr<haptic::Simulator> sim;
   try {
-    rig = haptic::build_rig(scene, registry);
-    rig->start();
+    sim = std::make_unique<haptic::Simulator>(haptic::build_rig(scene, registry));
+    sim->start();
   } catch (const haptic::Error& e) {
     haptic::fuzz::note(std::string("refused: ") + e.what());
     return;
   }
+  haptic::Rig* rig = &sim->rig();
   for (int i = 0; i < kTicks; ++i) {
-    if (!rig->tick(kPeriod_s)) {
+    if (!sim->step(kPeriod_s)) {
       if (rig->fault().empty()) finding("the engine stopped without saying why");
       haptic::fuzz::note("stopped at tick " + std::to_string(i) + ": " + rig->fault());
       break;
@@ -76,10 +78,9 @@ void run(const haptic::Scene& loaded) {
         finding("a force of " + std::to_string(f.norm()) + " N was sent to a device of peak " +
                 std::to_string(peak_N) + " N");
     }
-    rig->advance(kPeriod_s);
   }
   haptic::fuzz::note("ran; last force " + std::to_string(rig->engine(0).last().applied_force_N.norm()) + " N");
-  rig->stop();
+  sim->finish();
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 // stand-in libdhd.so: by index, by serial, the errors, and the limits.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include "dhd_error_table.hpp"
 #include "haptic/errors.hpp"
 #include "test_paths.hpp"
@@ -162,6 +165,16 @@ TEST_CASE("forcedimension: the lower of the profile's and the device's force lim
     CHECK(std::isnan(device.nominal().max_force_N));
     CHECK(device.info().max_force_N == Approx(8.0));
   }
+  for (const double broken : {4.9e-324, 1e300, std::numeric_limits<double>::infinity()}) {
+    INFO("dhdGetMaxForce = " << broken);
+    s.standin_set_max_force(0, broken);  // no device's limit: the profile's stands
+    ForceDimensionDevice device(settings(8.0));
+    device.open();
+    CHECK(std::isnan(device.nominal().max_force_N));
+    CHECK(device.info().max_force_N == Approx(8.0));
+    REQUIRE(device.warnings().size() == 1);
+    CHECK_THAT(device.warnings().front(), Contains("outside the 0.01-1000 N of any device: ignored"));
+  }
   {
     s.standin_set_max_force(0, -1.0);  // neither gives one: refuse to run
     ForceDimensionDevice device(settings(0.0));
@@ -195,8 +208,8 @@ TEST_CASE("forcedimension: enabling sets the watchdog, then forces on; close tur
 
 TEST_CASE("forcedimension: every DHD error code has a name and a meaning", "[forcedimension]") {
   using namespace haptic::plugins::forcedimension;
-  CHECK(dhd_error_table().size() == 22);  // DHD_NO_ERROR .. DHD_ERROR_INVALID
-  for (int code = 0; code < 22; ++code) {
+  CHECK(dhd_error_table().size() == 23);  // DHD_NO_ERROR .. DHD_ERROR_NO_REGULATION (3.10.0)
+  for (int code = 0; code < 23; ++code) {
     const auto* e = find_dhd_error(code);
     REQUIRE(e);
     CHECK(std::string(e->name).rfind("DHD_", 0) == 0);

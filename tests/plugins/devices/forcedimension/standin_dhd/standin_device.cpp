@@ -1,8 +1,16 @@
 #include "standin_device.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace standin {
 namespace {
-thread_local int t_last_error = DHD_NO_ERROR;  // the DHD keeps its last error per thread
+// The DHD keeps its last error per thread. Static TLS (initial-exec), not
+// the dynamic TLS a dlopened library gets by default: the ASan runtime of
+// gcc 12 mis-tracks dynamic TLS blocks on glibc 2.36 and LeakSanitizer can
+// crash scanning them at exit ("Tracer caught signal 11", depending on the
+// memory layout).
+__attribute__((tls_model("initial-exec"))) thread_local int t_last_error = DHD_NO_ERROR;
 }
 
 void set_error(int code) { t_last_error = code; }
@@ -21,6 +29,25 @@ void Standin::reset() {
   for (int i = 0; i < kMaxDevices; ++i) {
     devices[i] = SimDevice{};
     devices[i].serial = 11001 + i;
+  }
+  expert_mode = false;
+  fail_expert_mode = DHD_NO_ERROR;
+  watchdog_refusals = 0;
+  release = default_release();
+  // A test set up for a release this build cannot play must not pass by
+  // playing another one.
+  if (const char* wanted = std::getenv("HAPTIC_STANDIN_DHD_RELEASE"); wanted && *wanted) {
+    Release r;
+    const bool parsed = parse_release(wanted, r);
+    if (!parsed || !playable(r)) {
+      const char* why = !parsed           ? "not a release"
+                        : r.has_max_force ? "it has dhdGetMaxForce, which this build leaves out"
+                                          : "it has no dhdGetMaxForce: use the legacy build";
+      std::fprintf(stderr, "stand-in libdhd.so: cannot play HAPTIC_STANDIN_DHD_RELEASE=%s: %s\n", wanted,
+                   why);
+      std::abort();
+    }
+    release = r;
   }
   set_error(DHD_NO_ERROR);
 }

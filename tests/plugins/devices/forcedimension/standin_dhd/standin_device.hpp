@@ -11,6 +11,7 @@
 #include "haptic/device.hpp"
 #include "haptic/simulation.hpp"
 #include "standin_dhd.h"
+#include "standin_release.hpp"
 
 namespace standin {
 
@@ -55,6 +56,10 @@ struct Standin {
   int default_id = -1;
   haptic::Device* backend = nullptr;  // device 0's handle when set (engine frame)
   double backend_period_s = 1e-3;
+  Release release;              // the SDK release played
+  bool expert_mode = false;     // process-wide, as the SDK's
+  int fail_expert_mode = DHD_NO_ERROR;
+  unsigned long watchdog_refusals = 0;
 };
 
 void set_error(int code);
