@@ -55,6 +55,12 @@ constexpr std::array kKeys{
               "k_de first path (choice: shorter than a deliberate lift-and-return of the hand; 0 = every "
               "re-contact gets one, docs/stabilizers.md)",
               0.0, 10.0},
+    ConfigKey{"rebound", ConfigType::string, "", "resume",
+              "a bounce (back within free_space_time) after leaving on the releasing line: resume = comes back on "
+              "that line, from the shifted boundary of eq. 7, keeping its offset; plain_sfa = starts again on the "
+              "original boundary with no offset (choice: seed section VI says nothing of re-contacts; "
+              "docs/stabilizers.md, \"After a rebound\")",
+              -1e300, 1e300, "resume|plain_sfa"},
     ConfigKey{"first_path_end", ConfigType::quantity, "m", "auto",
               "the first pressing path ends once e has come back this far from its deepest sample; "
               "auto = two encoder counts (a one-count rebound at impact does not end it)",
@@ -102,6 +108,7 @@ SfaParameters sfa_parameters(const PluginContext& ctx, bool extended) {
   p.energy_guard = p.energy_guard || p.offset_update == OffsetUpdate::energy_budget;
   if (extended) {
     p.free_space_time_s = ctx.config->number("free_space_time");
+    p.resume_bounce = ctx.config->string("rebound") == "resume";
     p.first_path_end_m = number_or_auto(
         ctx, "first_path_end", [&] { return 2.0 * require_device(ctx, "first_path_end").encoder_resolution_m; });
     p.first_path_hold_samples = static_cast<int>(

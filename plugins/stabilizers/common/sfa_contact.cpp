@@ -151,13 +151,17 @@ double SfaContact::affordable_offset_N(const SfaParameters& p, double k_de, doub
 }
 
 void SfaContact::guard(const SfaParameters& p, double e_m, double de, double k_de, double margin_J) noexcept {
+  // The floor follows the offset down (the seed's -alpha), so that what is
+  // raised again above it is guarded.
+  guard_floor_ = std::min(guard_floor_, offset_);
   const double cap = affordable_offset_N(p, k_de, e_m, de, margin_J);
   if (offset_ <= cap) return;
-  // The offset cannot go below 0: what the k_v spring alone gives back
-  // beyond the margin (its sampled surplus, small since k_v < k_p) is not
-  // the guard's to cut, and becomes the tank's debt.
+  // The offset cannot go below the floor (0, or the offset a resumed bounce
+  // came back with): what the k_v spring alone gives back beyond the margin
+  // (its sampled surplus, small since k_v < k_p) is not the guard's to cut,
+  // and becomes the tank's debt.
   const double before = offset_;
-  offset_ = std::max(0.0, cap);
+  offset_ = std::max(guard_floor_, cap);
   guard_cut_ += before - offset_;
 }
 

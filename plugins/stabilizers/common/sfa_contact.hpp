@@ -37,10 +37,11 @@
 //   e~ = (k_v*e_i - f_i)/k_v of eq. (7), where the contact ends.
 // - Extended: only a contact from free space gets the k_de first path. A
 //   contact that comes back within free_space_time of the last one ending
-//   (a bounce) starts on the k_v line with no offset, as plain SFA does:
-//   the literal form repeats its active first cycle on every re-contact
-//   after a longer flight, which pumps a constant-push bounce; the energy
-//   guard below bounds that.
+//   (a bounce) starts on the k_v line with no offset, as plain SFA does, or
+//   (resume_bounce) continues on the releasing line it left on, from the
+//   shifted boundary (resume()): the literal form repeats its active first
+//   cycle on every re-contact after a longer flight, which pumps a
+//   constant-push bounce; the energy guard below bounds that.
 // - Plain SFA: f = 0 for e < 0 (eq. 3), so the force drops by dO on leaving
 //   (the jerk the seed's §VI removes).
 // - Energy guard (SfaParameters::energy_guard): the offset never exceeds
@@ -77,6 +78,12 @@ class SfaContact {
   // extended SFA bending down at most to the slope max(k_de, k_v).
   double affordable_offset_N(const SfaParameters& p, double k_de_N_per_m, double e_m, double de_m,
                              double margin_J) const noexcept;
+  // A bounce comes back onto the releasing line it left on (the offset it
+  // left with, zero force at its shifted boundary): from here on that line,
+  // a plain k_v spring about the shifted boundary, is the stable part of the
+  // law, which the guard does not cut; it cuts what the offset law adds above
+  // it (SfaParameters::resume_bounce).
+  void resume() noexcept { guard_floor_ = offset_; }
   // Offset the energy guard has taken off so far, N.
   double guard_cut_N() const noexcept { return guard_cut_; }
 
@@ -124,6 +131,7 @@ class SfaContact {
   double last_alpha_ = 0.0;
   double target_offset_ = 0.0;  // energy_budget: where this path's offset climbs to, N
   double guard_cut_ = 0.0;
+  double guard_floor_ = 0.0;  // the guard never cuts the offset below this, N
   int since_peak_ = 0;  // samples since the deepest sample of the current path
   int paths_ = 0;
   int updates_ = 0;

@@ -31,9 +31,14 @@ struct SfaParameters {
   // and the releasing line extended to its x-intercept (seed eq. 7).
   bool extended = false;
   // Extended SFA: a contact that ends and starts again within this time is a
-  // bounce of the same touch, not a new contact from free space; it resumes
-  // as SFA (k_v, no offset) instead of repeating the k_de first path, s.
+  // bounce of the same touch, not a new contact from free space; it goes on
+  // as SFA (below) instead of repeating the k_de first path, s.
   double free_space_time_s = 0.1;
+  // Extended SFA: a bounce (above) that left on the releasing line resumes on
+  // that line, from the shifted boundary where its force reached zero, with
+  // the offset and k_d it left with, instead of on the original boundary
+  // with no offset (docs/stabilizers.md, "After a rebound").
+  bool resume_bounce = false;
   // Extended SFA: the first pressing path ends only once e has come back
   // this far from its deepest sample (a one-count rebound at impact does
   // not end it), m.

@@ -33,6 +33,20 @@ void SfaStabilizer::absorb(State& s, double e_m, double applied_fraction) noexce
   s.e_prev_m = e_m;
 }
 
+double SfaStabilizer::resume(State& s, double e_m, double applied_fraction, double share_J) noexcept {
+  // Nothing is stored in the wall at the shifted boundary (its force is
+  // zero there), so the resumed contact's energy balance starts at zero, as
+  // a contact from free space does; the guard then works on it as on any.
+  s.lingering = false;
+  s.resumable = false;
+  s.last_force_N = 0.0;
+  s.absorbed_J = 0.0;
+  s.e_prev_m = e_m;
+  absorb(s, e_m, applied_fraction);
+  s.sfa.resume();
+  return s.sfa.step(p_, e_m, s.k_de, s.absorbed_J + share_J);
+}
+
 const SfaContact* SfaStabilizer::contact(int object) const noexcept {
   const SfaContact* found = nullptr;
   slots_.for_each_active([&](const auto& slot) {
@@ -100,7 +114,10 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
     s.point = c.point_world_m;
     s.k_de = c.material.stiffness_N_per_m;
     double f = 0.0;
-    if (fresh || bounce) {
+    if (bounce && s.resumable) {
+      // Back inside within one tick of crossing the shifted boundary.
+      f = resume(s, e, applied_fraction, share_J);
+    } else if (fresh || bounce) {
       s.absorbed_J = 0.0;
       s.e_prev_m = e;
       f = s.sfa.begin(p_, e, s.k_de, fresh);
@@ -118,7 +135,26 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
   slots_.for_each_unseen([&](auto& slot) {
     State& s = slot.state;
     if (s.lingering) {
-      if (in.time_s - s.left_at_s > p_.free_space_time_s) ContactSlots<State>::release(slot);
+      if (in.time_s - s.left_at_s > p_.free_space_time_s) {
+        ContactSlots<State>::release(slot);
+        return;
+      }
+      if (!s.resumable) return;
+      // Outside the original boundary (no contact reported) but back across
+      // the shifted one: the bounce comes back onto the releasing line.
+      const double e = s.normal.dot(s.point - in.device->position_m);
+      if (e > 0.0 || p_.kv_N_per_m * e + s.sfa.offset_N() <= 0.0) return;
+      const double f = resume(s, e, applied_fraction, share_J);
+      if (s.sfa.finished()) {
+        // The guard took the offset off before any force: still in flight.
+        end_contact(s);
+        s.lingering = true;
+        s.resumable = s.sfa.offset_N() > 0.0;
+        return;
+      }
+      s.last_force_N = f;
+      force += f * s.normal;
+      remember(s, e, f);
       return;
     }
     // The backend no longer reports this object: the HIP is outside the
@@ -139,9 +175,12 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
         return;
       }
     }
+    // Left on the releasing line at the shifted boundary, offset kept.
+    const bool on_release_line = releasing_outside && e <= 0.0 && s.sfa.finished() && s.sfa.offset_N() > 0.0;
     end_contact(s);
     if (p_.extended && p_.free_space_time_s > 0.0) {
       s.lingering = true;
+      s.resumable = p_.resume_bounce && on_release_line;
       s.left_at_s = in.time_s;
       return;
     }

@@ -17,7 +17,9 @@
 // contact starts with no offset (a kept offset would push with dO at the
 // first touch: a force step, and energy the hand did not put in). Extended
 // SFA remembers for free_space_time that the object was touched, so that a
-// bounce resumes as SFA rather than as a new contact from free space.
+// bounce resumes as SFA rather than as a new contact from free space; with
+// resume_bounce, one that left on its releasing line comes back on that
+// line from the shifted boundary, where its force is zero (no step).
 #include <array>
 #include <string>
 #include <vector>
@@ -51,6 +53,9 @@ class SfaStabilizer final : public Stabilizer {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
     double k_de = 0.0;
     bool lingering = false;  // contact over; kept to recognise a bounce
+    // Lingering after leaving on the releasing line with an offset: a bounce
+    // may resume on that line (SfaParameters::resume_bounce).
+    bool resumable = false;
     double left_at_s = 0.0;  // engine time the contact ended
     double absorbed_J = 0.0;    // energy the handle put into this contact so far
     double e_prev_m = 0.0;      // penetration at the previous tick
@@ -63,6 +68,9 @@ class SfaStabilizer final : public Stabilizer {
   void remember(const State& s, double e_m, double f_N) noexcept;
   void absorb(State& s, double e_m, double applied_fraction) noexcept;
   void end_contact(State& s) noexcept;
+  // A bounce back across the shifted boundary of a resumable contact: it
+  // continues on the line it left on. Returns the force, N.
+  double resume(State& s, double e_m, double applied_fraction, double share_J) noexcept;
 
   SfaParameters p_;
   ContactSlots<State> slots_;

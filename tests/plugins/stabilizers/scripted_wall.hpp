@@ -88,6 +88,30 @@ class ScriptedWall {
   TickInput input_;
 };
 
+// A stabilizer pressed through a ScriptedWall with its own force fed back as
+// the force the device applied, summing the energy that force gave the
+// handle (> 0: generated). The floor's normal is +y, so the handle moves by
+// -de when e changes by de.
+class FedBackWall {
+ public:
+  FedBackWall(Stabilizer& s, Material m) : stabilizer_(s), wall_(m) {}
+  // The normal force commanded at penetration e (m), N.
+  double tick(double e_m) {
+    generated_J_ += applied_.y() * (e_prev_ - e_m);
+    applied_ = stabilizer_.compute(wall_.tick(e_m, applied_));
+    e_prev_ = e_m;
+    return applied_.y();
+  }
+  double generated_J() const { return generated_J_; }
+
+ private:
+  Stabilizer& stabilizer_;
+  ScriptedWall wall_;
+  Eigen::Vector3d applied_ = Eigen::Vector3d::Zero();
+  double e_prev_ = 0.0;
+  double generated_J_ = 0.0;
+};
+
 // Normal force (y component) of a command.
 inline double normal_force(const Eigen::Vector3d& f) { return f.y(); }
 

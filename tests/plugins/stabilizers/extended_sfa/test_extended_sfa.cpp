@@ -3,6 +3,7 @@
 // at the shifted boundary of eq. (7).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -332,10 +333,12 @@ TEST_CASE("extended_sfa's contacts held at once share the tank instead of each s
   CHECK(generated({{"energy_guard", false}}, 2) > 1.9 * one_unguarded);
 }
 
-TEST_CASE("extended_sfa gives k_de to a contact from free space, k_v to a bounce", "[extended_sfa]") {
+TEST_CASE("extended_sfa gives k_de to a contact from free space, k_v to a bounce (rebound = plain_sfa)",
+          "[extended_sfa]") {
   const DeviceInfo dev = test::phantom_like();
   const double q = dev.encoder_resolution_m;
-  const SfaParameters p = parameters({{"free_space_time", "50 ms"}}, dev);
+  const SfaParameters p = parameters({{"free_space_time", "50 ms"}, {"rebound", "plain_sfa"}}, dev);
+  REQUIRE_FALSE(p.resume_bounce);
   REQUIRE(p.free_space_time_s == Approx(0.05));
   SfaStabilizer s(p);
   ScriptedWall wall({5000.0, 0.0, 0.0});
@@ -353,6 +356,121 @@ TEST_CASE("extended_sfa gives k_de to a contact from free space, k_v to a bounce
   CHECK(test::signal(s, "phase") == static_cast<double>(SfaPhase::first_press));
 }
 
+namespace {
+// Press at one count per sample to `counts`, release at the same speed until
+// `out` counts past where the force reached zero, stay there `away`
+// samples and press back in to `back` counts, with the applied force fed
+// back as the device would. Returns the force and offset of every sample of
+// the return.
+struct Return {
+  std::vector<double> e, f, offset;
+  double left_with_N = 0.0;  // offset at the last sample with a force on the way out
+  double generated_J = 0.0;  // energy the force gave the handle over the whole run
+};
+Return bounce(const SfaParameters& p, double kde, int counts, int out, int away, int back, double q) {
+  SfaStabilizer s(p);
+  test::FedBackWall wall(s, {kde, 0.0, 0.0});
+  Return r;
+  const auto tick = [&](double e) { return wall.tick(e); };
+  for (int n = 1; n <= counts; ++n) tick(n * q);
+  int n = counts - 1, zero = 0;
+  for (; zero < out; --n) {
+    const double offset = test::signal(s, "offset_N");  // before this tick
+    if (tick(n * q) <= 0.0 && n < 0 && zero++ == 0) r.left_with_N = offset;
+  }
+  const int far = n + 1;
+  for (int k = 0; k < away; ++k) tick(far * q);
+  for (int k = far + 1; k <= back; ++k) {
+    r.e.push_back(k * q);
+    r.f.push_back(tick(k * q));
+    r.offset.push_back(test::signal(s, "offset_N"));
+  }
+  r.generated_J = wall.generated_J();
+  return r;
+}
+}  // namespace
+
+TEST_CASE("extended_sfa with rebound = resume: a bounce comes back on the releasing line it left on",
+          "[extended_sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const double q = dev.encoder_resolution_m, kde = 5000.0;
+  REQUIRE(parameters(nlohmann::json::object(), dev).resume_bounce);  // the default
+  const SfaParameters p = parameters({{"energy_guard", false}, {"rebound", "resume"}}, dev);
+  const double kv = p.kv_N_per_m, alpha = q * (p.kp_N_per_m - kv);
+  // Press to 40 counts and leave: the first path ends two counts back, at
+  // f_i = k_de 38 q, and the line k_v e + dO reaches zero at e~ = -dO/k_v.
+  const double d_o = (kde - kv) * 38 * q;
+  const int out = 10;  // 10 counts past e~: a flight of 50 ms, within free_space_time
+  const Return r = bounce(p, kde, 40, out, 30, 20, q);
+  CHECK(r.left_with_N == Approx(d_o));
+  bool pushing = false;
+  for (std::size_t i = 0; i < r.e.size(); ++i) {
+    INFO("e = " << r.e[i]);
+    // The same line, raised by at most the one alpha of eq. (4) at the
+    // start of this pressing path (k_d of the last path was k_de).
+    CHECK(r.f[i] >= std::max(0.0, kv * r.e[i] + d_o) - 1e-12);
+    CHECK(r.f[i] <= std::max(0.0, kv * r.e[i] + d_o) + alpha + 1e-12);
+    if (i > 0) CHECK(r.f[i] - r.f[i - 1] <= kv * q + alpha + 1e-12);  // no step into the wall or at e = 0
+    pushing = pushing || r.f[i] > 0.0;
+    if (r.f[i] > 0.0) CHECK(r.offset[i] >= d_o - 1e-12);
+  }
+  CHECK(pushing);
+  CHECK(r.f.back() == Approx(kv * 20 * q + d_o).margin(alpha + 1e-12));
+  // With rebound = plain_sfa the same return starts at the original boundary
+  // with no offset (the flight back there takes 0.2 s: a bounce if
+  // free_space_time is longer).
+  const Return plain = bounce(
+      parameters({{"energy_guard", false}, {"rebound", "plain_sfa"}, {"free_space_time", "0.5 s"}}, dev), kde, 40,
+      out, 30, 20, q);
+  for (std::size_t i = 0; i < plain.e.size(); ++i) CHECK(plain.f[i] == Approx(std::max(0.0, kv * plain.e[i])));
+}
+
+TEST_CASE("rebound = resume under the energy guard: an empty tank keeps the line it came back on, not a raise",
+          "[extended_sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const double q = dev.encoder_resolution_m, kde = 5000.0;
+  // A tank that pays the seed's first cycle and little more: G at 38 counts
+  // is 1/2 f_i^2 (1/k_v - 1/k_de) = 1.36 mJ; after it the tank is nearly
+  // empty (or in debt from the sampled k_de line), so the margin on the way
+  // back is the energy the return itself absorbs.
+  const SfaParameters p = parameters({{"tank_capacity", "1.4 mJ"}, {"rebound", "resume"}}, dev);
+  const double kv = p.kv_N_per_m, alpha = q * (p.kp_N_per_m - kv);
+  const Return r = bounce(p, kde, 40, 10, 30, 20, q);
+  REQUIRE(r.left_with_N > 0.0);
+  double resumed = -1.0;
+  for (std::size_t i = 0; i < r.e.size(); ++i) {
+    if (r.f[i] <= 0.0) continue;
+    INFO("e = " << r.e[i]);
+    if (resumed < 0.0) {
+      resumed = r.offset[i];
+      // It came back with the offset it left with (less the bend of the
+      // guard's last sample out, at most one count of k_de).
+      CHECK(resumed >= r.left_with_N - kde * q - 1e-12);
+      CHECK(r.e[i] < 0.0);  // on the releasing line, outside the original boundary
+    }
+    // The guard never cuts below the offset it came back with, and what
+    // eq. (4) raises above it is at most alpha.
+    CHECK(r.offset[i] >= resumed - 1e-12);
+    CHECK(r.offset[i] <= resumed + alpha + 1e-12);
+  }
+  CHECK(resumed > 0.0);
+  // The return on the kept line generates nothing beyond the first cycle's
+  // tank and the k_v line's own sampled surplus: k_v q / 2 per count of the
+  // release at one count per sample (k_v < k_p, b_m dissipates it).
+  const double release_counts = 40 + r.left_with_N / kv / q;
+  CHECK(r.generated_J <= 1.4e-3 + 0.5 * kv * q * q * release_counts + 1e-9);
+}
+
+TEST_CASE("rebound = resume: a flight longer than free_space_time is a new touch from free space",
+          "[extended_sfa]") {
+  const DeviceInfo dev = test::phantom_like();
+  const double q = dev.encoder_resolution_m, kde = 5000.0;
+  const SfaParameters p = parameters({{"energy_guard", false}, {"rebound", "resume"}, {"free_space_time", "50 ms"}}, dev);
+  const Return r = bounce(p, kde, 40, 10, 80, 2, q);  // 100 ms away
+  // Back at the original boundary on the k_de line of a new first path.
+  for (std::size_t i = 0; i < r.e.size(); ++i) CHECK(r.f[i] == Approx(r.e[i] > 0.0 ? kde * r.e[i] : 0.0));
+}
+
 TEST_CASE("extended_sfa's compute does not allocate", "[extended_sfa][alloc]") {
   const DeviceInfo dev = test::phantom_like();
   SfaStabilizer s(parameters(nlohmann::json::object(), dev));
@@ -360,5 +478,7 @@ TEST_CASE("extended_sfa's compute does not allocate", "[extended_sfa][alloc]") {
   s.compute(wall.tick(1e-4));
   test::AllocationScope scope;
   for (int n = 0; n < 300; ++n) s.compute(wall.tick(test::quantize(1e-3 * std::sin(n * 0.02), 3e-5)));
+  // Bounces that leave past the shifted boundary and resume on the line.
+  for (int n = 0; n < 600; ++n) s.compute(wall.tick(test::quantize(4e-3 * std::sin(n * 0.1) - 2e-3, 3e-5)));
   CHECK(scope.allocations() == 0);
 }
