@@ -417,7 +417,7 @@ TEST_CASE("extended_sfa with rebound = resume: a bounce comes back on the releas
   CHECK(pushing);
   CHECK(r.f.back() == Approx(kv * 20 * q + d_o).margin(alpha + 1e-12));
   // With rebound = plain_sfa the same return starts at the original boundary
-  // with no offset (the flight back there takes 0.2 s: a bounce if
+  // with no offset (the flight back there takes about 0.25 s: a bounce if
   // free_space_time is longer).
   const Return plain = bounce(
       parameters({{"energy_guard", false}, {"rebound", "plain_sfa"}, {"free_space_time", "0.5 s"}}, dev), kde, 40,
@@ -479,6 +479,14 @@ TEST_CASE("extended_sfa's compute does not allocate", "[extended_sfa][alloc]") {
   test::AllocationScope scope;
   for (int n = 0; n < 300; ++n) s.compute(wall.tick(test::quantize(1e-3 * std::sin(n * 0.02), 3e-5)));
   // Bounces that leave past the shifted boundary and resume on the line.
-  for (int n = 0; n < 600; ++n) s.compute(wall.tick(test::quantize(4e-3 * std::sin(n * 0.1) - 2e-3, 3e-5)));
+  int resumed = 0;
+  bool was_out = false;
+  for (int n = 0; n < 600; ++n) {
+    const double e = test::quantize(4e-3 * std::sin(n * 0.1) - 2e-3, 3e-5);
+    const double f = s.compute(wall.tick(e)).y();
+    resumed += was_out && e < 0.0 && f > 0.0 ? 1 : 0;
+    was_out = f == 0.0;
+  }
   CHECK(scope.allocations() == 0);
+  CHECK(resumed > 0);
 }

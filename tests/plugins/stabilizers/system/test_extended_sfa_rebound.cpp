@@ -65,52 +65,60 @@ std::size_t first_path_end(const StabilizerLog& g, std::size_t begin) {
 TEST_CASE("the first touch rebounds when the swing on the releasing line reaches the shifted boundary",
           "[system][mechanisms]") {
   // The seed's ball on a floor (scenes/flat_wall.json): a constant push F_h
-  // on the handle alone (m = 75 g, b_m = 0.5 N*s/m), dropped from a height
-  // h onto 5 N/mm, literal extended SFA. From the end of the first path
-  // (e_i, f_i, velocity v_i) the handle moves on the line k_v e + dO under
-  // F_h: an oscillator about e_eq = (F_h - dO)/k_v with w = sqrt(k_v/m),
-  // zeta = b_m/(2 m w), amplitude A = sqrt(((f_i - F_h)/k_v)^2 + (v_i/w)^2).
-  // Its outermost point, about half a swing later, is e_eq - A exp(-zeta phi)
-  // (phi the phase it turns through, <= pi); the force is zero at
-  // e~ = -dO/k_v, F_h/k_v outside e_eq. So it leaves iff A exp(-zeta phi) >
-  // F_h/k_v: from rest, iff f_i > 2 F_h.
+  // on the handle alone (m = 75 g, b_m = 0.5 N*s/m, Coulomb f_c), dropped
+  // from a height h onto 5 N/mm, literal extended SFA. From the end of the
+  // first path (e_i, f_i, velocity v_i, outward) the handle moves on the line
+  // k_v e + dO. While it moves out, friction pushes in with f_c, so the swing
+  // is about e_eq = (F_h + f_c - dO)/k_v; w = sqrt(k_v/m); the damping is
+  // b_m less the sampled spring's own k_v T/2 (the zero-order hold acts as a
+  // negative damper, Colgate: the passivity bound b_m > K T/2),
+  // zeta = (b_m - k_v T/2)/(2 m w); A = sqrt((e_i - e_eq)^2 + (v_i/w)^2).
+  // The outermost point, after the phase phi (<= pi) it turns through, is
+  // e_eq - A exp(-zeta phi); the force is zero at e~ = -dO/k_v, (F_h + f_c)/k_v
+  // outside e_eq. So it leaves iff A exp(-zeta phi) > (F_h + f_c)/k_v: from
+  // rest, without friction and damping, iff f_i > 2 F_h.
   const double m = 0.075, b = 0.5, push = 1.0, k_de = 5000.0;
-  const double w = std::sqrt(kKv / m), zeta = b / (2.0 * m * w);
+  const double w = std::sqrt(kKv / m), zeta = (b - kKv * kT / 2.0) / (2.0 * m * w);
   int rebounds = 0, stays = 0;
-  for (const char* height : {"0.02 mm", "0.05 mm", "0.1 mm", "0.2 mm", "0.4 mm"}) {
-    INFO("dropped from " << height);
-    const bench::RunOutcome out =
-        run("flat_wall.json", "extended_sfa_literal", k_de,
-            {std::string("device.initial_position=[\"0 mm\", \"") + height + "\", \"0 mm\"]", "duration=0.4 s"});
-    const StabilizerLog g = test::stabilizer_log(out);
-    const auto episodes = episodes_of(out);
-    REQUIRE(!episodes.empty());
-    const std::size_t sw = first_path_end(g, episodes.front().begin);
-    REQUIRE(sw < episodes.front().end);
-    const double e_i = g.e[sw], f_i = k_de * e_i, d_o = g.offset[sw];
-    const double v_i = -(g.true_y[sw] - g.true_y[sw - 1]) / kT;  // de/dt: the handle moves by -de
-    const double e_eq = (push - d_o) / kKv;
-    const double amplitude = std::hypot((f_i - push) / kKv, v_i / w);
-    // The phase from the switch to the outermost point: the state (e - e_eq,
-    // de/dt / w) turns from its angle at the switch to pi.
-    const double phi = std::numbers::pi - std::atan2(-v_i / w, e_i - e_eq);
-    const double reach = amplitude * std::exp(-zeta * phi);
-    const bool predicted_leaves = reach > push / kKv;
-    const bool left = episodes.front().exits;
-    INFO("f_i " << f_i << " N, v_i " << v_i << " m/s, swing " << reach << " m against " << push / kKv << " m");
-    CHECK(left == predicted_leaves);
-    if (!left) {
-      // Where it turned: the outermost e after the switch, against the
-      // prediction, within a count (quantization) and the sampled line's
-      // surplus (k_v < k_p: a fraction of a count here).
-      double outermost = g.e[sw];
-      for (std::size_t i = sw; i < std::min(g.size(), sw + 200); ++i) outermost = std::min(outermost, g.e[i]);
-      CHECK(outermost == Approx(e_eq - reach).margin(1.5 * kQ));
+  for (const double friction : {0.0, 0.04})  // frictionless, and the profile's
+    for (const char* height : {"0.02 mm", "0.05 mm", "0.1 mm", "0.2 mm", "0.4 mm"}) {
+      INFO("dropped from " << height << ", friction " << friction << " N");
+      const bench::RunOutcome out = run(
+          "flat_wall.json", "extended_sfa_literal", k_de,
+          {std::string("device.initial_position=[\"0 mm\", \"") + height + "\", \"0 mm\"]", "duration=0.4 s",
+           "device.friction=" + std::to_string(friction) + " N"});
+      const StabilizerLog g = test::stabilizer_log(out);
+      const auto episodes = episodes_of(out);
+      REQUIRE(!episodes.empty());
+      const std::size_t sw = first_path_end(g, episodes.front().begin);
+      REQUIRE(sw < episodes.front().end);
+      const double e_i = g.e[sw], f_i = k_de * e_i, d_o = g.offset[sw];
+      const double v_i = -(g.true_y[sw] - g.true_y[sw - 1]) / kT;  // de/dt: the handle moves by -de
+      REQUIRE(v_i < 0.0);                                          // moving out at the switch
+      const double e_eq = (push + friction - d_o) / kKv;
+      const double amplitude = std::hypot(e_i - e_eq, v_i / w);
+      // The phase from the switch to the outermost point: the state (e - e_eq,
+      // de/dt / w) turns from its angle at the switch to pi.
+      const double phi = std::numbers::pi - std::atan2(-v_i / w, e_i - e_eq);
+      const double reach = amplitude * std::exp(-zeta * phi);
+      const bool predicted_leaves = reach > (push + friction) / kKv;
+      const bool left = episodes.front().exits;
+      INFO("f_i " << f_i << " N, v_i " << v_i << " m/s, swing " << reach << " m against "
+                  << (push + friction) / kKv << " m");
+      CHECK(left == predicted_leaves);
+      if (!left) {
+        // Where it turned, against the prediction, within 1.5 counts: half
+        // a count each for the reading of the outermost point, for e_i (read
+        // in counts) and for the staircase of the quantized line, whose
+        // force is k_v times the reading, not the true position.
+        double outermost = g.e[sw];
+        for (std::size_t i = sw; i < std::min(g.size(), sw + 200); ++i) outermost = std::min(outermost, g.e[i]);
+        CHECK(outermost == Approx(e_eq - reach).margin(1.5 * kQ));
+      }
+      (left ? rebounds : stays) += 1;
     }
-    (left ? rebounds : stays) += 1;
-  }
-  CHECK(rebounds >= 2);  // the heights straddle the condition
-  CHECK(stays >= 2);
+  CHECK(rebounds >= 3);  // the heights straddle the condition
+  CHECK(stays >= 3);
 }
 
 TEST_CASE("rate-hardness averaged over episodes reads (k_de + (N-1) k_v)/N when the first touch rebounds",
