@@ -1,9 +1,9 @@
 #pragma once
 // The per-tick log of one recorded benchmark run (bench_run with record =
 // true) as the SFA mechanism tests read it: the benchmark's trace (e from the
-// original boundary, also outside it; the applied normal force; the device's
-// energy bookkeeping) beside the stabilizer's and the device's own signals,
-// and the pressing paths as the stabilizer counted them.
+// original boundary, also outside it; the applied normal force; touching)
+// beside the stabilizer's and the device's own signals, and the pressing
+// paths as the stabilizer counted them.
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -14,10 +14,9 @@
 namespace haptic::test {
 
 struct StabilizerLog {
-  std::vector<double> t, e, f, actuator_J, dissipated_J;  // from the trace
-  std::vector<double> offset, paths, updates, alpha, phase, tank, shift;  // stabilizer.*
-  std::vector<double> thermal_limited, segment, true_y;                   // device.*
-  std::vector<double> touching;
+  std::vector<double> t, e, f, touching;                      // from the trace
+  std::vector<double> offset, paths, updates, alpha, phase;   // stabilizer.*
+  std::vector<double> thermal_limited, segment, true_y;       // device.*
   std::size_t size() const { return t.size(); }
 };
 
@@ -27,8 +26,6 @@ inline StabilizerLog stabilizer_log(const bench::RunOutcome& out) {
   g.t = tr.time_s;
   g.e = tr.penetration_m;
   g.f = tr.force_N;
-  g.actuator_J = tr.actuator_energy_J;
-  g.dissipated_J = tr.dissipated_energy_J;
   g.touching = tr.touching;
   const Recorder& rec = *out.recorder;
   const auto has = [&](const std::string& c) {
@@ -42,8 +39,6 @@ inline StabilizerLog stabilizer_log(const bench::RunOutcome& out) {
   take("stabilizer.offset_updates", g.updates);
   take("stabilizer.alpha_N", g.alpha);
   take("stabilizer.phase", g.phase);
-  take("stabilizer.energy_tank_J", g.tank);
-  take("stabilizer.boundary_shift_m", g.shift);
   take("device.thermal_limited", g.thermal_limited);
   take("device.hand_segment", g.segment);
   take("device.true_y_m", g.true_y);
