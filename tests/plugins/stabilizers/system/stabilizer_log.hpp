@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "haptic/bench/bench_runner.hpp"
+#include "haptic/bench/runner/bench_runner.hpp"
 
 namespace haptic::test {
 

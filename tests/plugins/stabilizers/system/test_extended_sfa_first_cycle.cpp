@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "haptic/bench/pressing_paths.hpp"
+#include "haptic/bench/metrics/pressing_paths.hpp"
 #include "bench_run.hpp"
 #include "stabilizer_log.hpp"
 

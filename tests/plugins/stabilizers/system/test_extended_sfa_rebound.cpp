@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "haptic/bench/pressing_paths.hpp"
-#include "haptic/bench/rate_hardness.hpp"
+#include "haptic/bench/metrics/pressing_paths.hpp"
+#include "haptic/bench/metrics/rate_hardness.hpp"
 #include "bench_run.hpp"
 #include "stabilizer_log.hpp"
 
