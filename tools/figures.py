@@ -8,6 +8,12 @@ A figure in a page is a fenced block after a marker naming its command:
     ...what the command printed...
     ```
 
+or, for a command that prints markdown (a table), its lines as they are:
+
+    <!-- figure exact markdown: build/bin/haptic claims definitions -->
+    ...
+    <!-- end figure -->
+
 `exact` figures are deterministic (the same build prints the same text on
 any machine): --check runs the command and fails on any difference.
 `measured` figures are timings of this machine: --check only makes sure the
@@ -30,25 +36,29 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-MARKER = re.compile(r"^<!-- figure (exact|measured): (.*?)(?: ignore=(\S+))? -->$")
+MARKER = re.compile(r"^<!-- figure (exact|measured)( markdown)?: (.*?)(?: ignore=(\S+))? -->$")
+END = "<!-- end figure -->"
 
 
 def figures(text):
-    """(kind, command, ignore, first line of the block body, end line) for each figure."""
+    """(kind, command, ignore, first line of the body, end line) for each figure: the body is
+    a ``` block after the marker, or (markdown figures) the lines up to <!-- end figure -->."""
     lines = text.split("\n")
     out = []
     i = 0
     while i < len(lines):
         m = MARKER.match(lines[i].strip())
         if m:
-            if i + 1 >= len(lines) or not lines[i + 1].startswith("```"):
+            markdown = m.group(2) is not None
+            if not markdown and (i + 1 >= len(lines) or not lines[i + 1].startswith("```")):
                 raise SystemExit(f"figure at line {i + 1}: the marker must be followed by a ``` block")
-            end = i + 2
-            while end < len(lines) and not lines[end].startswith("```"):
+            begin = i + 1 if markdown else i + 2
+            end = begin
+            while end < len(lines) and not (lines[end].strip() == END if markdown else lines[end].startswith("```")):
                 end += 1
             if end >= len(lines):
-                raise SystemExit(f"figure at line {i + 1}: the block is not closed")
-            out.append((m.group(1), m.group(2), m.group(3), i + 2, end))
+                raise SystemExit(f"figure at line {i + 1}: the figure is not closed")
+            out.append((m.group(1), m.group(3), m.group(4), begin, end))
             i = end
         i += 1
     return lines, out

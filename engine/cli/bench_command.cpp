@@ -144,7 +144,7 @@ void setup(CLI::App& app) {
 
     std::fputs(bench::report_table(report).c_str(), stdout);
     if (!shard) {
-      const std::string claims = bench::claims_table(scenes, report);
+      const std::string claims = bench::claims_table(bench::check_claims(scenes, report));
       if (!claims.empty()) std::printf("Claims of the seed paper vs this benchmark\n%s\n", claims.c_str());
     }
     double simulated = 0;

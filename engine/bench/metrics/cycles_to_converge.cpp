@@ -1,3 +1,4 @@
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/metrics/cycles_to_converge.hpp"
 
 #include <algorithm>

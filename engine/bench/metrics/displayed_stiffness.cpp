@@ -1,3 +1,4 @@
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/metrics/displayed_stiffness.hpp"
 
 #include <cmath>

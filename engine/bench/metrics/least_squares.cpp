@@ -1,5 +1,7 @@
 #include "haptic/bench/metrics/least_squares.hpp"
 
+#include "haptic/bench/statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,16 +57,6 @@ std::vector<double> without_outliers(std::span<const double> x, std::span<const 
   for (std::size_t i = begin; i < end; ++i)
     if (out[i] < 0.5 && std::abs(y[i] - intercept - slope * x[i]) > limit) out[i] = 1.0;
   return out;
-}
-
-double median(std::span<const double> values) {
-  std::vector<double> v;
-  for (double x : values)
-    if (std::isfinite(x)) v.push_back(x);
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 }  // namespace haptic::bench

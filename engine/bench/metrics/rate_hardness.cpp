@@ -59,6 +59,35 @@ double rate_hardness(std::span<const ContactOnset> onsets, int object) {
   return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+// The index of the run's first contact (with `object` when >= 0), or -1.
+long first_episode(std::span<const ContactEpisode> episodes, int object) {
+  for (std::size_t k = 0; k < episodes.size(); ++k)
+    if (object < 0 || episodes[k].object == object) return static_cast<long>(k);
+  return -1;
+}
+}  // namespace
+
+double first_touch_rate_hardness(std::span<const ContactOnset> onsets, std::span<const ContactEpisode> episodes,
+                                 int object) {
+  const long first = first_episode(episodes, object);
+  for (const auto& o : onsets)
+    if (static_cast<long>(o.episode) == first && !o.noisy) return o.rate_hardness_N_per_m;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double recontact_rate_hardness(std::span<const ContactOnset> onsets, std::span<const ContactEpisode> episodes) {
+  const long first = first_episode(episodes, -1);
+  double sum = 0;
+  int n = 0;
+  for (const auto& o : onsets)
+    if (static_cast<long>(o.episode) != first && !o.noisy) {
+      sum += o.rate_hardness_N_per_m;
+      ++n;
+    }
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
 std::vector<double> rate_hardness_series(const ContactTrace& trace, std::span<const PressingPath> paths,
                                          double window_s) {
   std::vector<double> out(trace.size(), std::numeric_limits<double>::quiet_NaN());

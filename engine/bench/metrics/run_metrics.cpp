@@ -20,6 +20,13 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
   m.displayed_stiffness_slope = displayed_stiffness_slope(stiff, -1, last);
   for (int a = 0; a < 3; ++a) m.displayed_stiffness_axes[a] = displayed_stiffness_axis(stiff, a, last);
   m.rate_hardness = rate_hardness(onsets);
+  m.first_touch_rate_hardness = first_touch_rate_hardness(onsets, episodes);
+  m.recontact_rate_hardness = recontact_rate_hardness(onsets, episodes);
+  m.recontacts = episodes.empty() ? 0 : episodes.size() - 1;
+  m.rate_hardness_per_contact.assign(episodes.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& onset : onsets)
+    if (!onset.noisy) m.rate_hardness_per_contact[onset.episode] = onset.rate_hardness_N_per_m;
+  m.limits = device_limits(trace, ctx.desired_stiffness, o.limits);
   const PeakForce pf = peak_force(trace);
   m.peak_force = pf.peak_N;
   m.peak_force_fraction = pf.fraction_of_max;
@@ -63,6 +70,12 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
               "not a rise)"
             : "no contact from free space with " + std::to_string(o.rate_hardness.min_samples) +
                   " samples of rising penetration before its first pressing path ended";
+  if (std::isnan(m.first_touch_rate_hardness))
+    m.null_reasons["first_touch_rate_hardness"] =
+        episodes.empty() ? "no contact"
+                         : "the first contact has no usable onset (not from free space, fewer than " +
+                               std::to_string(o.rate_hardness.min_samples) +
+                               " samples of rising penetration, or the controller's noise)";
   if (v.phases == 0) m.null_reasons["felt_vibration"] = v.reason;
   else if (std::isnan(m.settling_time)) m.null_reasons["settling_time"] = "still above the perception threshold at the end of a contact phase";
   if (std::isnan(m.energy.per_cycle_trend_J)) m.null_reasons["energy_per_cycle_trend"] = "fewer than 3 in-contact cycles";
@@ -82,6 +95,7 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
     om.displayed_stiffness = displayed_stiffness(stiff, obj, last);
     om.displayed_stiffness_slope = displayed_stiffness_slope(stiff, obj, last);
     om.rate_hardness = rate_hardness(onsets, obj);
+    om.first_touch_rate_hardness = first_touch_rate_hardness(onsets, episodes, obj);
     om.boundary_shift = boundary_shift(trace, episodes, obj);
     om.exit_force_jump = exit_force_jump(trace, episodes, obj).last_N;
     om.cycles_to_converge = cycles_to_converge(stiff, om.desired_stiffness, obj, o.convergence);

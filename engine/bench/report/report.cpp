@@ -1,3 +1,4 @@
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/report/report.hpp"
 
 #include <algorithm>
@@ -98,7 +99,7 @@ std::string report_table(const nlohmann::json& report) {
   }
   std::string out;
   for (const auto& scene : scenes) {
-    Table t({"K [N/mm]", "stabilizer", "stable", "k_d [N/mm]", "H_R [N/mm]", "F_peak [N]", "E_gen [mJ]",
+    Table t({"K [N/mm]", "stabilizer", "stable", "k_d [N/mm]", "H_R1 [N/mm]", "F_peak [N]", "E_gen [mJ]",
              "osc p-p [mm]", "vib [N]", "settle [s]", "shift [mm]", "exit jump [N]", "cycles"});
     std::vector<std::string> errors, failing;
     for (const auto& [key, runs] : groups[scene]) {
@@ -114,7 +115,10 @@ std::string report_table(const nlohmann::json& report) {
         ok += r.value("stable", false) ? 1 : 0;
       }
       if (n == 0) stable = "error";
-      else if (runs.size() == 1) stable = ok ? "yes" : "NO " + r0.value("instability", std::string("?"));
+      else if (runs.size() == 1)
+        stable = !ok ? "NO " + r0.value("instability", std::string("?"))
+                 : r0.contains("flags") && !r0["flags"].empty() ? "yes, limited"  // the device's limits decided it
+                                                                : "yes";
       else {
         // The stable fraction with its 95 % Wilson interval; the failing
         // operator samples are listed under the table for replay.
@@ -141,7 +145,7 @@ std::string report_table(const nlohmann::json& report) {
       const double c = median(cyc);
       std::string k = r0.value("desired_stiffness_from_scene", false) ? "scene" : fixed(num(r0, "desired_stiffness") * 1e-3, 2);
       t.add_row({k, r0.value("stabilizer", "?"), stable, med(runs, "displayed_stiffness", 1e-3, 2),
-                 med(runs, "rate_hardness", 1e-3, 2), med(runs, "peak_force", 1, 2),
+                 med(runs, "first_touch_rate_hardness", 1e-3, 2), med(runs, "peak_force", 1, 2),
                  med(runs, "energy_generated", 1e3, 2), med(runs, "oscillation_peak_to_peak", 1e3, 3),
                  med(runs, "felt_vibration", 1, 3), settle(runs),
                  med(runs, "boundary_shift", 1e3, 2), med(runs, "exit_force_jump", 1, 2),

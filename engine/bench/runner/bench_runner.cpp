@@ -173,6 +173,7 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
   tr.period_s = T;
   tr.encoder_step_m = info.encoder_resolution_m;
   tr.max_force_N = info.max_force_N;
+  tr.damping_N_s_per_m = std::isfinite(info.damping_N_s_per_m) ? info.damping_N_s_per_m : 0.0;
   tr.reserve(ticks);
 
   Simulator simulator(*engine);
@@ -255,12 +256,15 @@ nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutco
                        {"displayed_stiffness", number_or_null(om.displayed_stiffness)},
                        {"displayed_stiffness_slope", number_or_null(om.displayed_stiffness_slope)},
                        {"rate_hardness", number_or_null(om.rate_hardness)},
+                       {"first_touch_rate_hardness", number_or_null(om.first_touch_rate_hardness)},
                        {"boundary_shift", number_or_null(om.boundary_shift)},
                        {"exit_force_jump", number_or_null(om.exit_force_jump)},
                        {"cycles_to_converge", om.cycles_to_converge ? nlohmann::json(*om.cycles_to_converge)
                                                                     : nlohmann::json()},
                        {"pressing_paths", om.pressing_paths},
                        {"contacts", om.contacts}});
+  nlohmann::json per_contact = nlohmann::json::array();
+  for (double h : m.rate_hardness_per_contact) per_contact.push_back(number_or_null(h));
   nlohmann::json energy_per_contact = nlohmann::json::array();
   for (double w : m.energy.per_contact_J) energy_per_contact.push_back(number_or_null(w));
   std::string profile;
@@ -294,6 +298,13 @@ nlohmann::json run_record(const RunSpec& run, const Scene& scene, const RunOutco
       {"displayed_stiffness_y", number_or_null(m.displayed_stiffness_axes[1])},
       {"displayed_stiffness_z", number_or_null(m.displayed_stiffness_axes[2])},
       {"rate_hardness", number_or_null(m.rate_hardness)},
+      {"first_touch_rate_hardness", number_or_null(m.first_touch_rate_hardness)},
+      {"recontact_rate_hardness", number_or_null(m.recontact_rate_hardness)},
+      {"recontacts", m.recontacts},
+      {"rate_hardness_per_contact", per_contact},
+      {"flags", m.limits.flags()},
+      {"force_limited_time", m.limits.limited_s},
+      {"deepest_penetration", m.limits.deepest_m},
       {"peak_force", number_or_null(m.peak_force)},
       {"peak_force_fraction", number_or_null(m.peak_force_fraction)},
       {"saturated_ticks", m.saturated_ticks},

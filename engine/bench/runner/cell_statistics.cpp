@@ -7,26 +7,12 @@
 
 namespace haptic::bench {
 
-std::pair<double, double> wilson_interval(std::size_t k, std::size_t n, double z) {
-  if (n == 0) return {0.0, 1.0};
-  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = z * z;
-  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
-  const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
-  // At k = 0 and k = n one end is exactly 0 or 1 (rounding would miss it).
-  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
-}
-
 nlohmann::json median_iqr(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return {{"median", nullptr}, {"iqr", {nullptr, nullptr}}};
   std::sort(v.begin(), v.end());
-  const auto quantile = [&](double q) {
-    const double pos = q * static_cast<double>(v.size() - 1);
-    const auto i = static_cast<std::size_t>(std::floor(pos));
-    const double f = pos - static_cast<double>(i);
-    return i + 1 < v.size() ? v[i] + f * (v[i + 1] - v[i]) : v[i];
-  };
-  return {{"median", quantile(0.5)}, {"iqr", {quantile(0.25), quantile(0.75)}}};
+  return {{"median", interpolated_quantile(v, 0.5)},
+          {"iqr", {interpolated_quantile(v, 0.25), interpolated_quantile(v, 0.75)}}};
 }
 
 nlohmann::json cells(const nlohmann::json& runs) {

@@ -1,3 +1,4 @@
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/verdicts/stability.hpp"
 
 #include <algorithm>

@@ -41,13 +41,17 @@ bool is_documentation_key(std::string_view key) {
          key.starts_with("_");
 }
 
+}  // namespace haptic::schema
+
+namespace haptic {
+
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
-  const std::string n = folded(name);
+  const std::string n = schema::folded(name);
   const std::string* best = nullptr;
   std::size_t best_distance = 3;
   for (const auto& k : known) {
     // A short name is too close to everything: at most one edit below 4 letters.
-    const std::size_t d = distance(n, folded(k));
+    const std::size_t d = schema::distance(n, schema::folded(k));
     const std::size_t allowed = n.size() < 4 ? 1 : 2;
     if (d <= allowed && d < best_distance && name != k) {
       best = &k;
@@ -56,6 +60,10 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   }
   return best ? "; did you mean \"" + *best + "\"?" : "";
 }
+
+}  // namespace haptic
+
+namespace haptic::schema {
 
 std::string join(const std::vector<std::string>& items, const char* separator) {
   std::string out;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/metrics/run_metrics.hpp"
 
 using namespace haptic::bench;

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "haptic/bench/statistics.hpp"
 #include "haptic/bench/metrics/pressing_paths.hpp"
 #include "haptic/bench/metrics/rate_hardness.hpp"
 #include "bench_run.hpp"

@@ -11,6 +11,7 @@ struct ContactTrace {
   double period_s = 1e-3;      // nominal servo period
   double encoder_step_m = 0.0; // q of the device (0 = unquantized)
   double max_force_N = 0.0;    // device peak force (0 = unknown)
+  double damping_N_s_per_m = 0.0;  // device physical damping b_m (0 = unknown)
 
   std::vector<double> time_s;
   // Penetration along the tracked contact normal from the object's original

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+
 namespace haptic::bench {
 
 // Slope of the least-squares line of y over x for indices [begin, end) where
@@ -20,7 +21,5 @@ double least_squares_slope(std::span<const double> x, std::span<const double> y,
 std::vector<double> without_outliers(std::span<const double> x, std::span<const double> y, std::size_t begin,
                                      std::size_t end, std::span<const double> exclude = {});
 
-// Median of the finite values (NaN when there are none).
-double median(std::span<const double> values);
 
 }  // namespace haptic::bench

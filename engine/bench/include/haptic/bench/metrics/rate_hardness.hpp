@@ -35,6 +35,16 @@ std::vector<ContactOnset> contact_onsets(const ContactTrace& trace, std::span<co
 // Mean rate-hardness over the onsets that are not noisy (of `object` when >= 0); NaN when none.
 double rate_hardness(std::span<const ContactOnset> onsets, int object = -1);
 
+// Seed eq. 6 as the seed defines it: the rate-hardness of the first pressing
+// path after contact, at the run's first contact (with `object` when >= 0).
+// NaN when that contact has no usable onset (not from free space, too
+// short, or noisy).
+double first_touch_rate_hardness(std::span<const ContactOnset> onsets, std::span<const ContactEpisode> episodes,
+                                 int object = -1);
+// Mean rate-hardness of the onsets of every later contact (bounces and new
+// touches), reported apart from the first touch; NaN when there are none.
+double recontact_rate_hardness(std::span<const ContactOnset> onsets, std::span<const ContactEpisode> episodes);
+
 // Running rate-hardness for plots: on pressing-path ticks, the least-squares
 // df/de over the path's last `window_s` (from the path start when shorter),
 // once e moved at least three encoder counts there; NaN elsewhere.

@@ -10,6 +10,7 @@
 #include "haptic/bench/metrics/boundary_shift.hpp"
 #include "haptic/bench/metrics/contact_trace.hpp"
 #include "haptic/bench/metrics/cycles_to_converge.hpp"
+#include "haptic/bench/metrics/device_limits.hpp"
 #include "haptic/bench/metrics/displayed_stiffness.hpp"
 #include "haptic/bench/metrics/energy_generated.hpp"
 #include "haptic/bench/metrics/exit_force_jump.hpp"
@@ -25,6 +26,7 @@ struct MetricsOptions {
   ConvergenceOptions convergence;
   RateHardnessOptions rate_hardness;
   PhaseOptions phases;
+  DeviceLimitOptions limits;
   StabilityOptions stability;  // encoder_step_m is taken from the trace
   FeltVibrationOptions vibration;
   double path_hysteresis_m = 0;  // 0 = default_path_hysteresis(trace)
@@ -35,6 +37,7 @@ struct ObjectMetrics {
   std::string name;
   double desired_stiffness = 0;  // N/m
   double displayed_stiffness = 0, displayed_stiffness_slope = 0, rate_hardness = 0;
+  double first_touch_rate_hardness = 0;  // N/m, its first contact's first pressing path
   double boundary_shift = 0, exit_force_jump = 0;
   std::optional<int> cycles_to_converge;
   std::size_t pressing_paths = 0, contacts = 0;
@@ -50,7 +53,12 @@ struct RunMetrics {
   double displayed_stiffness = 0;        // N/m, median secant of the last paths
   double displayed_stiffness_slope = 0;  // N/m
   double displayed_stiffness_axes[3] = {0, 0, 0};
-  double rate_hardness = 0;              // N/m
+  double rate_hardness = 0;              // N/m, mean over every contact from free space
+  double first_touch_rate_hardness = 0;  // N/m, seed eq. 6: the run's first contact, its first pressing path
+  double recontact_rate_hardness = 0;    // N/m, mean over the later contacts (bounces, new touches)
+  std::size_t recontacts = 0;            // contacts after the first
+  std::vector<double> rate_hardness_per_contact;  // N/m, per contact episode (NaN: no usable onset)
+  DeviceLimits limits;                   // force held at the limit, pushed through the object
   double peak_force = 0;                 // N
   double peak_force_fraction = 0;
   std::size_t saturated_ticks = 0;

@@ -8,11 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace haptic::bench {
+#include "haptic/bench/statistics.hpp"
 
-// Wilson score interval of a binomial proportion k / n at z standard normal
-// deviates (1.96: 95 %); {0, 1} when n = 0.
-std::pair<double, double> wilson_interval(std::size_t k, std::size_t n, double z = 1.959963984540054);
+namespace haptic::bench {
 
 // {"median", "iqr": [q1, q3]} of the finite values (nulls when none);
 // quartiles by linear interpolation between order statistics.

@@ -1,37 +1,49 @@
 #pragma once
-// Claims of a paper checked against a benchmark report. A scene lists them
-// under "_claims"; each names the cell (stabilizer, stiffness) and a test:
-//   {"claim": "text", "paper": "what the paper reports",
-//    "stabilizer": "sfa", "stiffness": "10 N/mm" (or "scene"),
-//    "metric": "stable", "expect": true}
-//   {"metric": "rate_hardness", "near": "0.8 N/mm", "tolerance": 0.15, "unit": "N/mm"}
-//   {"metric": "cycles_to_converge", "at_most": 10}
-//   {"metric": "boundary_shift", "between": ["0.3 mm", "2 mm"], "unit": "mm"}
-//   {"metric": "objects.rate_hardness", "ranked": true}   (per-object values in the
-//     order of the objects' desired stiffness)
-// Seeds and operator samples of a cell are combined: stable = every run;
-// numbers = the median; "holds for" = the share of runs for which the claim
-// holds on its own (with a 95 % Wilson interval).
+// The seed paper's claims checked against a benchmark report. A scene lists
+// them under "_claims"; each row names a definition (claim_definitions.hpp),
+// the cell (a stabilizer label and a stiffness) and the paper's figure:
+//   {"definition": "first_touch_rate_hardness", "stabilizer": "extended_sfa",
+//    "stiffness": "5 N/mm" (or "scene"), "near": "5 N/mm", "tolerance": 0.1,
+//    "unit": "N/mm", "paper": "5 N/mm"}
+//   {"definition": "stable", ...}  {"definition": "cycles_to_converge", "at_most": 10}
+//   {"definition": "ranked", "metric": "objects.displayed_stiffness"}
+//   {"definition": "only_sfa_displays", "family": ["sfa", "extended_sfa"], "at_least": "3 N/mm"}
+// A row may name another "metric" than its definition's (an axis, a
+// per-object value) and its own "claim" label.
+//
+// Two verdicts per row: `agrees` is the scene's own hand (operator sample 0,
+// the cell's first seed); `holds` counts the cell's runs (its hands and
+// seeds) for which the claim holds on its own.
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "haptic/bench/runner/bench_runner.hpp"
+#include "haptic/bench/verdicts/claim_definitions.hpp"
 
 namespace haptic::bench {
 
 struct ClaimResult {
-  std::string scene, claim, paper, measured;
+  std::string scene, label, paper;
+  const ClaimDefinition* definition = nullptr;
+  std::string stabilizer;
+  double stiffness = std::numeric_limits<double>::quiet_NaN();  // N/m; NaN = the scene's own
+  std::string measured;  // the scene's own hand, short
+  std::string detail;    // why, in full (a stability reason, the per-wall values)
+  bool found = false;    // the cell was in the report
   bool agrees = false;
-  bool found = false;  // the cell was in the report
-  std::size_t runs = 0, holds = 0;  // the cell's runs, and those for which the claim holds on its own
+  std::size_t runs = 0, holds = 0;
+  nlohmann::json row;    // the scene's row
 };
 
+// Throws Error naming the scene file and the row for a row it cannot read.
 std::vector<ClaimResult> check_claims(const std::vector<BenchScene>& scenes, const nlohmann::json& report);
 
-// The claim-vs-measurement table ("" when no scene has claims).
-std::string claims_table(const std::vector<BenchScene>& scenes, const nlohmann::json& report);
+// The claim-vs-measurement table, at most 160 columns, with what its columns
+// mean and how many of the claims that were run agree ("" when no scene has claims).
+std::string claims_table(const std::vector<ClaimResult>& results);
 
 }  // namespace haptic::bench
