@@ -65,6 +65,28 @@ struct Row {
   std::string metric, unit;
 };
 
+// How far a value is from meeting a numeric row: >= 0 meets it.
+double margin(const Row& r, double value) {
+  if (std::isnan(value)) return -std::numeric_limits<double>::infinity();
+  const json& c = *r.row;
+  switch (r.def->test) {
+    case ClaimTest::near: {
+      const double target = si(field(c, "near", r.where), r.where + ".near");
+      return 1.0 - std::abs(value - target) / (c.value("tolerance", 0.1) * std::abs(target));
+    }
+    case ClaimTest::at_most: {
+      const double target = si(field(c, "at_most", r.where), r.where + ".at_most");
+      return (target - value) / std::max(std::abs(target), 1e-300);
+    }
+    case ClaimTest::at_least: {
+      const double target = si(field(c, "at_least", r.where), r.where + ".at_least");
+      return (value - target) / std::max(std::abs(target), 1e-300);
+    }
+    default:
+      return -std::numeric_limits<double>::infinity();
+  }
+}
+
 // The test of a numeric row on one value.
 bool meets(const Row& r, double value) {
   if (std::isnan(value)) return false;
@@ -98,7 +120,10 @@ Ranking ranking(const json& run, const std::string& key, double weber) {
   std::sort(v.begin(), v.end());
   Ranking r;
   for (const auto& [d, m] : v) r.values.push_back(m);
-  r.told_apart = v.size() >= 2;
+  // A wall without a figure cannot be ranked: no step, not told apart.
+  if (v.size() < 2 || std::any_of(r.values.begin(), r.values.end(), [](double x) { return !std::isfinite(x); }))
+    return r;
+  r.told_apart = true;
   for (std::size_t i = 1; i < v.size(); ++i) {
     const double step = v[i].second / v[i - 1].second;
     r.smallest_step = std::isnan(r.smallest_step) ? step : std::min(r.smallest_step, step);
@@ -172,6 +197,10 @@ void check_only_family(const BenchScene& b, const json& report, const Row& r, Cl
     return a.first != b.first ? (a.first == 0) > (b.first == 0) || a.first < b.first : a.second < b.second;
   });
   out.agrees = holds(own);
+  // Closer to holding: fewer stabilizers outside the family display it, and some in it do.
+  const auto& d = displays[own];
+  out.score = -static_cast<double>(std::count_if(d.begin(), d.end(), [&](const std::string& s) { return !family.count(s); })) -
+              (std::any_of(d.begin(), d.end(), [&](const std::string& s) { return family.count(s) > 0; }) ? 0.0 : 1.0);
   std::string names;
   for (const auto& s : displays[own]) names += (names.empty() ? "" : ", ") + s;
   out.measured = names.empty() ? "none displays" : names;
@@ -223,6 +252,7 @@ ClaimResult check_row(const BenchScene& b, const json& report, const json& c, st
       };
       for (const json* run : cell) out.holds += holds(*run);
       out.agrees = holds(own);
+      out.score = out.agrees ? 0.0 : -1.0;
       out.measured = stability_text(own);
       out.detail = own.value("stability_reason", "");
       break;
@@ -233,6 +263,8 @@ ClaimResult check_row(const BenchScene& b, const json& report, const json& c, st
       for (const json* run : cell) out.holds += ranking(*run, key, weber).told_apart;
       const Ranking mine = ranking(own, key, weber);
       out.agrees = mine.told_apart;
+      out.score = std::isnan(mine.smallest_step) ? -std::numeric_limits<double>::infinity()
+                                                 : mine.smallest_step - (1.0 + weber);
       out.measured = ranking_text(mine, r.unit, weber);
       for (double v : mine.values) out.detail += (out.detail.empty() ? "" : " < ") + show(v, r.unit);
       break;
@@ -241,6 +273,7 @@ ClaimResult check_row(const BenchScene& b, const json& report, const json& c, st
       for (const json* run : cell) out.holds += meets(r, number(*run, r.metric));
       const double value = number(own, r.metric);
       out.agrees = meets(r, value);
+      out.score = margin(r, value);
       out.measured = r.metric == "cycles_to_converge" && std::isnan(value) ? "never" : show(value, r.unit);
       if (own.contains("null_reasons") && own["null_reasons"].contains(r.metric))
         out.detail = own["null_reasons"][r.metric].get<std::string>();
@@ -255,7 +288,10 @@ ClaimResult check_row(const BenchScene& b, const json& report, const json& c, st
 std::vector<ClaimResult> check_claims(const std::vector<BenchScene>& scenes, const nlohmann::json& report) {
   std::vector<ClaimResult> out;
   for (const auto& b : scenes)
-    for (std::size_t i = 0; i < b.claims.size(); ++i) out.push_back(check_row(b, report, b.claims[i], i));
+    for (std::size_t i = 0; i < b.claims.size(); ++i) {
+      out.push_back(check_row(b, report, b.claims[i], i));
+      out.back().row_index = i;
+    }
   return out;
 }
 

@@ -5,8 +5,21 @@ haptic_add_test(NAME test_bench_metrics
   LIBRARIES haptic::bench)
 haptic_add_test(NAME test_bench_runner
   SOURCES runner/test_runner.cpp runner/test_population.cpp runner/test_zwidth.cpp runner/test_stability_map.cpp
+          runner/test_claim_search.cpp runner/test_favourable_scenes.cpp report/test_paper_report.cpp
           verdicts/test_verdict_validation.cpp perf/test_soak.cpp
   LIBRARIES haptic::bench
   PLUGINS ALL)
 target_include_directories(test_bench_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(test_bench_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The reproduction report in headless Chromium (label "browser": the sanitizer stage leaves it out).
+if(HAPTIC_VIEW_NODE_MODULES)
+  find_program(HAPTIC_NODE node REQUIRED)
+  add_test(NAME report_browser
+    COMMAND ${HAPTIC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser_test.mjs
+            --haptic $<TARGET_FILE:haptic> --scene ${PROJECT_SOURCE_DIR}/tests/fixtures/scenes/claims/search.json
+            --modules ${HAPTIC_VIEW_NODE_MODULES} --out ${CMAKE_CURRENT_BINARY_DIR}/report
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS browser TIMEOUT 180
+                       ENVIRONMENT "HAPTIC_PLUGIN_PATH=")
+endif()

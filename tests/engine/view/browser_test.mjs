@@ -12,7 +12,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
 import path from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { findChromium, importPlaywright } from '../../support/browser.mjs';
 
 const OVERALL_TIMEOUT_MS = 90_000;
 const SERVER_READY_TIMEOUT_MS = 20_000;
@@ -50,20 +50,6 @@ function usage(problem) {
 }
 
 const options = parseArgs(process.argv.slice(2));
-
-function findChromium() {
-  for (const candidate of [process.env.HAPTIC_CHROMIUM, '/usr/bin/chromium']) {
-    if (!candidate) continue;
-    try {
-      fs.accessSync(candidate, fs.constants.X_OK);
-      return candidate;
-    } catch {
-      if (candidate === process.env.HAPTIC_CHROMIUM)
-        console.log(`note: HAPTIC_CHROMIUM=${candidate} is not an executable; trying /usr/bin/chromium`);
-    }
-  }
-  return null;
-}
 
 const chromiumPath = findChromium();
 if (!chromiumPath) {
@@ -135,15 +121,6 @@ async function freePort() {
       server.close(() => resolve(port));
     });
   });
-}
-
-async function importPlaywright(modulesDir) {
-  const dir = path.resolve(modulesDir, 'playwright-core');
-  const manifest = JSON.parse(fs.readFileSync(path.join(dir, 'package.json'), 'utf8'));
-  const root = manifest.exports?.['.'];
-  const entry = (typeof root === 'object' && (root.import ?? root.default)) || manifest.main || 'index.js';
-  const module = await import(pathToFileURL(path.join(dir, entry)).href);
-  return module.chromium ?? module.default?.chromium;
 }
 
 const magnitude = (v) => Math.hypot(v[0], v[1], v[2]);

@@ -35,6 +35,10 @@ struct ClaimResult {
   std::string detail;    // why, in full (a stability reason, the per-wall values)
   bool found = false;    // the cell was in the report
   bool agrees = false;
+  // How far the own hand is from holding it: >= 0 holds, larger is better
+  // (the margin a search over hands maximizes; -inf without a value).
+  double score = -std::numeric_limits<double>::infinity();
+  std::size_t row_index = 0;
   std::size_t runs = 0, holds = 0;
   nlohmann::json row;    // the scene's row
 };
