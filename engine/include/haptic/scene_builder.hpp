@@ -18,6 +18,10 @@
 
 namespace haptic {
 
+// Device `index` of the scene as build_engine makes it, on its own (a
+// stand-in's simulated tip, a tool that drives a device without an engine).
+BOOST_SYMBOL_VISIBLE std::unique_ptr<Device> build_device(const Scene& scene, PluginRegistry& registry,
+                                                          std::size_t index = 0);
 // The engine of device `index` of the scene: its device (a simulated one
 // with the scene's operator, or the population hand the scene asks for),
 // the collision backend over the scene's objects, and its stabilizer.

@@ -25,13 +25,12 @@ std::unique_ptr<Stabilizer> build_stabilizer(const Scene& scene, const PluginSec
   return registry.create_stabilizer(section, context);
 }
 
-std::unique_ptr<Engine> build_engine(const Scene& scene, PluginRegistry& registry, std::size_t index) {
+std::unique_ptr<Device> build_device(const Scene& scene, PluginRegistry& registry, std::size_t index) {
   if (index >= scene.devices.size())
     throw SceneError(scene.file.string() + ": devices: no device " + std::to_string(index) + " (the scene has " +
                      std::to_string(scene.devices.size()) + ")");
   for (const auto& dir : scene.plugin_paths) registry.add_search_dir(dir);
   const SceneDevice& d = scene.devices[index];
-
   auto device = registry.create_device(d.device, context_of(scene, d.seed));
   // A simulated device gets the scene's operator through its simulation;
   // on real hardware the operator is the person holding it.
@@ -42,6 +41,12 @@ std::unique_ptr<Engine> build_engine(const Scene& scene, PluginRegistry& registr
                      ": device plugin \"" + d.device.plugin + "\" is not simulated; a population sample "
                      "replaces a simulated hand");
   }
+  return device;
+}
+
+std::unique_ptr<Engine> build_engine(const Scene& scene, PluginRegistry& registry, std::size_t index) {
+  auto device = build_device(scene, registry, index);
+  const SceneDevice& d = scene.devices[index];
   const DeviceInfo info = device->info();
 
   PluginContext collision_context = context_of(scene, d.seed);

@@ -15,6 +15,7 @@
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
 #include "haptic/simulator.hpp"
+#include "../flat_wall_run.hpp"
 #include "test_paths.hpp"
 // Last: it #defines the DHD names.
 #include "forcedimension_test_support.hpp"
@@ -25,35 +26,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kDuration_s = 1.0;
-
-PluginContext device_context(const Scene& scene) {
-  PluginContext c;
-  c.scene_dir = scene.directory();
-  c.seed = scene.seed;
-  c.objects = scene.objects;
-  return c;
-}
-
-struct Run {
-  RunReport report;
-  std::vector<double> y_m, fy_N;
-};
-
-Run run_scene(const Scene& scene, bool realtime) {
-  auto engine = build_engine(scene, haptic::test::registry());
-  const double rate = engine->device().info().rate_hz;
-  Simulator sim(*engine);
-  const Recorder& recorder = sim.record(static_cast<std::size_t>(kDuration_s * rate) + 16);
-  RunOptions options;
-  options.duration_s = kDuration_s;
-  options.realtime = realtime;
-  Run r;
-  r.report = sim.run(options);
-  r.y_m = recorder.series("y_m");
-  r.fy_N = recorder.series("fy_N");
-  return r;
-}
+using haptic::test::run_flat_wall;
+using Run = haptic::test::FlatWallRun;
 
 const std::vector<std::string> kOverrides{"device.plugin=forcedimension"};
 
@@ -69,18 +43,17 @@ TEST_CASE("forcedimension: flat wall on the stand-in matches simulated within 1 
   REQUIRE(simulated.devices[0].device.plugin == "simulated");
   REQUIRE(fd.devices[0].device.plugin == "forcedimension");
 
-  const Run reference = run_scene(simulated, false);
+  const Run reference = run_flat_wall(simulated, false);
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
   REQUIRE(s.standin_set_release(release.release) == 0);
   const auto env = use_standin();
-  auto handle = haptic::test::registry().create_device(simulated.devices[0].device, device_context(simulated));
-  handle->simulation()->set_operator(simulated.devices[0].operator_spec, simulated.devices[0].operator_where);
+  auto handle = build_device(simulated, haptic::test::registry());  // its simulated device, with its operator
   handle->open();
   handle->enable_forces();
   s.standin_attach_device(handle.get(), 1.0 / handle->info().rate_hz);
-  const Run on_fd = run_scene(fd, true);
+  const Run on_fd = run_flat_wall(fd, true);
   s.standin_attach_device(nullptr, 0.0);
 
   REQUIRE(on_fd.report.stop_reason.empty());
@@ -114,7 +87,7 @@ TEST_CASE("forcedimension: flat wall: a device lost mid-run stops the engine wit
   const double pressed[3] = {0.0, 0.0, -0.5e-3}, still[3] = {0.0, 0.0, 0.0};  // 0.5 mm into the floor
   s.standin_set_state(0, pressed, still);
   s.standin_lose_device(0, 400);  // read + write per tick: lost after ~200 ticks
-  const Run r = run_scene(fd, true);
+  const Run r = run_flat_wall(fd, true);
   CHECK_THAT(r.report.stop_reason, Contains("DHD_ERROR_COM") && Contains("omega.3 serial 11001"));
   CHECK(r.report.ticks < 400);
   CHECK(r.report.ticks > 100);

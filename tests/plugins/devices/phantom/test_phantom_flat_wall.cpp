@@ -15,6 +15,7 @@
 #include "haptic/recorder.hpp"
 #include "haptic/scene.hpp"
 #include "haptic/simulator.hpp"
+#include "../flat_wall_run.hpp"
 #include "test_paths.hpp"
 // Last: it #defines the HD names.
 #include "phantom_test_support.hpp"
@@ -25,34 +26,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kDuration_s = 1.0;
-
-PluginContext device_context(const Scene& scene) {
-  PluginContext c;
-  c.scene_dir = scene.directory();
-  c.seed = scene.seed;
-  c.objects = scene.objects;
-  return c;
-}
-
-struct Run {
-  RunReport report;
-  std::vector<double> y_m, fy_N;
-};
-
-Run run_scene(const Scene& scene) {
-  auto engine = build_engine(scene, haptic::test::registry());
-  const double rate = engine->device().info().rate_hz;
-  Simulator sim(*engine);
-  const Recorder& recorder = sim.record(static_cast<std::size_t>(kDuration_s * rate) + 16);
-  RunOptions options;
-  options.duration_s = kDuration_s;
-  Run r;
-  r.report = sim.run(options);
-  r.y_m = recorder.series("y_m");
-  r.fy_N = recorder.series("fy_N");
-  return r;
-}
+using haptic::test::run_flat_wall;
+using Run = haptic::test::FlatWallRun;
 
 }  // namespace
 
@@ -67,19 +42,18 @@ TEST_CASE("phantom: flat wall on the stand-in matches simulated within 1 um and 
   REQUIRE(simulated.devices[0].device.plugin == "simulated");
   REQUIRE(phantom.devices[0].device.plugin == "phantom");
 
-  const Run reference = run_scene(simulated);
+  const Run reference = run_flat_wall(simulated, false);
   REQUIRE(reference.report.stop_reason.empty());
 
   auto& s = fresh_standin();
   s.standin_set_release(release);
   const auto env = use_standin();
-  auto tip = haptic::test::registry().create_device(simulated.devices[0].device, device_context(simulated));
-  tip->simulation()->set_operator(simulated.devices[0].operator_spec, simulated.devices[0].operator_where);
+  auto tip = build_device(simulated, haptic::test::registry());  // its simulated device, with its operator
   tip->open();
   tip->enable_forces();
   s.standin_attach_device(tip.get());
   s.standin_hold_until_servo(1);  // no motion while open() calibrates
-  const Run on_phantom = run_scene(phantom);
+  const Run on_phantom = run_flat_wall(phantom, false);
   s.standin_attach_device(nullptr);
 
   REQUIRE(on_phantom.report.stop_reason.empty());
@@ -113,7 +87,7 @@ TEST_CASE("phantom: flat wall: HD_COMM_ERROR mid-run stops the engine with the H
   const double still[3] = {0.0, 0.0, 0.0};
   s.standin_set_state(above_mm, still);
   s.standin_inject_error(HD_COMM_ERROR, 200);
-  const Run r = run_scene(phantom);
+  const Run r = run_flat_wall(phantom, false);
   CHECK_THAT(r.report.stop_reason, Contains("HD_COMM_ERROR") && Contains("communication"));
   CHECK(r.report.ticks < 400);
   CHECK(s.output_force().norm() == 0.0);
