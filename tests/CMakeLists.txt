@@ -11,9 +11,10 @@ target_compile_definitions(haptic_test_support PUBLIC
   HAPTIC_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
   HAPTIC_TEST_PLUGIN_DIR="${HAPTIC_PLUGIN_OUTPUT_DIR}")
 
-# haptic_add_test(NAME <name> SOURCES ... [LIBRARIES ...] [DEPENDS targets...])
-# One Catch2 binary per concept; every TEST_CASE becomes a CTest test.
 # haptic_add_test(NAME n SOURCES ... [LIBRARIES ...] [DEPENDS ...] [PLUGINS name... | ALL])
+# One Catch2 binary per folder: per folder of tests/engine (which mirrors
+# engine/src, engine/bench and engine/view) and per plugin under
+# tests/plugins. Every TEST_CASE becomes a CTest test.
 # PLUGINS: the plugin files the test loads at run time (by plugin name, or
 # ALL for tests that run whole scenes), built before it; a test that loads
 # none waits for none.

@@ -233,7 +233,7 @@ TEST_CASE("corner: three planes give three simultaneous contacts", "[bullet]") {
 }
 
 TEST_CASE("friction leaves the proxy frictionless: the core renders it", "[bullet]") {
-  // The engine's SurfaceFriction renders mu (tests/engine/surface_friction);
+  // The engine's SurfaceFriction renders mu (tests/engine/core/test_surface_friction.cpp);
   // the proxy stays at the point nearest the HIP, so depth and normal are
   // those of a frictionless contact even with mu = 0.5.
   SceneObject floor;

@@ -1,3 +1,0 @@
-haptic_add_test(NAME test_engine SOURCES test_engine.cpp)
-haptic_add_test(NAME test_flat_wall_end_to_end SOURCES test_flat_wall_end_to_end.cpp PLUGINS ALL)
-haptic_add_test(NAME test_faults_on_simulated_device SOURCES test_faults_on_simulated_device.cpp PLUGINS ALL)

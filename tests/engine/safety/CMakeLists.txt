@@ -1,1 +1,0 @@
-haptic_add_test(NAME test_safety SOURCES test_safety.cpp)

@@ -1,1 +1,0 @@
-haptic_add_test(NAME test_surface_friction SOURCES test_surface_friction.cpp PLUGINS ALL)
