@@ -193,9 +193,7 @@ void check_only_family(const BenchScene& b, const json& report, const Row& r, Cl
     ++out.runs;
     out.holds += holds(h);
   }
-  const auto own = *std::min_element(hands.begin(), hands.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? (a.first == 0) > (b.first == 0) || a.first < b.first : a.second < b.second;
-  });
+  const auto own = *hands.begin();  // ordered by (operator sample, seed): the scene's own hand first
   out.agrees = holds(own);
   // Closer to holding: fewer stabilizers outside the family display it, and some in it do.
   const auto& d = displays[own];
