@@ -50,6 +50,12 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 include(cmake/HapticPlugin.cmake)
+include(cmake/PrecompiledHeaders.cmake)
+# JSON_DIAGNOSTICS changes nlohmann-json's ABI: the engine and every user of
+# it (and so the precompiled header) must agree.
+set(HAPTIC_JSON_DEFINITIONS JSON_DIAGNOSTICS=1)
+haptic_precompiled_header(NAME haptic_library_pch HEADER ${PROJECT_SOURCE_DIR}/cmake/pch/library_pch.hpp
+  LIBRARIES Eigen3::Eigen nlohmann_json::nlohmann_json DEFINITIONS ${HAPTIC_JSON_DEFINITIONS})
 
 add_subdirectory(engine)
 add_subdirectory(plugins)

@@ -15,6 +15,7 @@ function(haptic_add_plugin)
   target_compile_definitions(${target}_objects PRIVATE HAPTIC_STATIC_PLUGIN)
   target_link_libraries(${target}_objects PUBLIC haptic::engine ${P_LIBRARIES})
   target_include_directories(${target}_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  haptic_use_precompiled_header(TARGET ${target}_objects FROM haptic_library_pch)
 
   set(export_source "${CMAKE_CURRENT_BINARY_DIR}/${target}_export.cpp")
   file(CONFIGURE OUTPUT "${export_source}" CONTENT

@@ -26,13 +26,16 @@ add_library(haptic_engine SHARED
   src/scene/scene_builder.cpp
 )
 add_library(haptic::engine ALIAS haptic_engine)
+haptic_use_precompiled_header(TARGET haptic_engine FROM haptic_library_pch)
+# Unity builds (.ci/run's sanitizer tree): these define file-local names that
+# another file of the library defines too (kInf, check, kAny, trim).
+set_source_files_properties(src/scene/objects.cpp src/schema/units.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(haptic_engine PROPERTIES OUTPUT_NAME haptic_engine EXPORT_NAME engine
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(haptic_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# JSON_DIAGNOSTICS changes nlohmann-json's ABI: every user must agree.
-target_compile_definitions(haptic_engine PUBLIC JSON_DIAGNOSTICS=1)
+target_compile_definitions(haptic_engine PUBLIC ${HAPTIC_JSON_DEFINITIONS})
 # Installed profiles, relative to the library: "../share/haptic" for lib/,
 # "../../share/haptic" for a Debian multiarch lib/x86_64-linux-gnu.
 file(RELATIVE_PATH HAPTIC_DATA_RELATIVE_TO_LIB "${CMAKE_INSTALL_FULL_LIBDIR}"

@@ -1,3 +1,7 @@
+# Tests are not unity-built (CMAKE_UNITY_BUILD, .ci/run's sanitizer tree):
+# their files' helpers in anonymous namespaces and their using-directives
+# would meet in one translation unit. They share a precompiled header instead.
+set(CMAKE_UNITY_BUILD OFF)
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -11,6 +15,11 @@ target_compile_definitions(haptic_test_support PUBLIC
   HAPTIC_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
   HAPTIC_TEST_PLUGIN_DIR="${HAPTIC_PLUGIN_OUTPUT_DIR}")
 
+# Catch2 and the headers nearly every test includes, precompiled once for
+# every test executable (cmake/PrecompiledHeaders.cmake).
+haptic_precompiled_header(NAME haptic_test_pch HEADER ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.hpp PIE
+  LIBRARIES haptic_test_support Catch2::Catch2)
+
 # haptic_add_test(NAME n SOURCES ... [LIBRARIES ...] [DEPENDS ...] [PLUGINS name... | ALL])
 # One Catch2 binary per folder: per folder of tests/engine (which mirrors
 # engine/src, engine/bench and engine/view) and per plugin under
@@ -23,6 +32,7 @@ function(haptic_add_test)
   add_executable(${T_NAME} ${T_SOURCES} $<TARGET_OBJECTS:haptic_test_main>)
   target_link_libraries(${T_NAME} PRIVATE haptic_test_support Catch2::Catch2 ${T_LIBRARIES})
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  haptic_use_precompiled_header(TARGET ${T_NAME} FROM haptic_test_pch)
   if("ALL" IN_LIST T_PLUGINS)
     get_property(_plugins GLOBAL PROPERTY HAPTIC_PLUGIN_TARGETS)
   else()

@@ -5,6 +5,7 @@
 file(GLOB HAPTIC_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(haptic_view STATIC ${HAPTIC_VIEW_SOURCES})
 add_library(haptic::view ALIAS haptic_view)
+haptic_use_precompiled_header(TARGET haptic_view FROM haptic_library_pch)
 target_include_directories(haptic_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haptic_view PUBLIC haptic::engine PRIVATE pthread)
 

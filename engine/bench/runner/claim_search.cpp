@@ -21,7 +21,6 @@ namespace haptic::bench {
 namespace {
 
 using nlohmann::json;
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A Latin hypercube of n points in [0, 1)^dims: each parameter's range cut
 // into n strata, one point in each, the strata paired at random. Every

@@ -15,7 +15,6 @@ namespace haptic::bench {
 namespace {
 
 using nlohmann::json;
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A row's figure in SI: a number as it is, or a quantity with its unit ("5 N/mm").
 double si(const json& v, const std::string& where) {

@@ -27,4 +27,6 @@ haptic_add_plugin(NAME bullet KIND collision
     mesh_topology.cpp
     mesh_loader.cpp
   LIBRARIES haptic_bullet_collision_libs tinyobjloader::tinyobjloader_double)
+# Unity builds: its file-local kInf is cylinder_shape.cpp's too.
+set_source_files_properties(mesh_shape.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 

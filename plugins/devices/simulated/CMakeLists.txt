@@ -9,5 +9,7 @@ haptic_add_plugin(NAME simulated KIND device SOURCES
   prescribed_motion.cpp
   hand_script.cpp
   hand_operator.cpp)
+# Unity builds: its file-local kTwoPi is hand_operator.cpp's too.
+set_source_files_properties(hand_script.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The inner loop of every simulated run: worth -O3 whatever the build type.
 target_compile_options(haptic_device_simulated_objects PRIVATE -O3)

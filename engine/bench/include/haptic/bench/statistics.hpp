@@ -3,10 +3,14 @@
 // of measured values, and the interval of a proportion. (Nearest-rank
 // percentiles of timings are the core's, haptic/percentile.hpp.)
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <utility>
 
 namespace haptic::bench {
+
+// A measure with no value (no contact, no cell).
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Median of the finite values (NaN when there are none).
 double median(std::span<const double> values);
