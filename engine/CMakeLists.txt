@@ -24,6 +24,9 @@ add_library(haptic_engine SHARED
   src/scene/objects.cpp
   src/scene/scene_loader.cpp
   src/scene/scene_builder.cpp
+  src/scene/override_keys.cpp
+  src/scene/resolved_plugins.cpp
+  src/scene/plausibility.cpp
 )
 add_library(haptic::engine ALIAS haptic_engine)
 set_target_properties(haptic_engine PROPERTIES OUTPUT_NAME haptic_engine EXPORT_NAME engine

@@ -54,9 +54,15 @@ def figures(text):
     return lines, out
 
 
-def run(command):
-    # $HAPTIC: the binary of the build under test (the pages say build/bin/haptic).
+def under_test(command):
+    # $HAPTIC, $HAPTIC_PYTHONPATH: the binary and the Python module of the build under test (the pages say
+    # build/bin/haptic and build/python).
     command = command.replace("build/bin/haptic", os.environ.get("HAPTIC", "build/bin/haptic"))
+    return command.replace("PYTHONPATH=build/python", "PYTHONPATH=" + os.environ.get("HAPTIC_PYTHONPATH", "build/python"))
+
+
+def run(command):
+    command = under_test(command)
     result = subprocess.run(command, shell=True, cwd=ROOT, capture_output=True, text=True)
     if result.returncode != 0:
         raise SystemExit(f"figure command failed ({result.returncode}): {command}\n{result.stderr}")
@@ -68,7 +74,7 @@ def kept(lines, ignore):
 
 
 def command_exists(command):
-    command = command.replace("build/bin/haptic", os.environ.get("HAPTIC", "build/bin/haptic"))
+    command = under_test(command)
     words = shlex.split(command.split("|")[0])
     binary, rest = words[0], [w for w in words[1:] if not w.startswith("-")]
     probe = [binary] + rest[:1] + ["--help"]

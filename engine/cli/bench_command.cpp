@@ -16,13 +16,13 @@
 #include "haptic/bench/report/plots.hpp"
 #include "haptic/bench/report/report.hpp"
 #include "haptic/bench/runner/run_matrix.hpp"
+#include "haptic/bench/runner/stabilizer_labels.hpp"
 #include "haptic/bench/verdicts/verdict_validation.hpp"
 #include "haptic/errors.hpp"
+#include "haptic/override_keys.hpp"
 
 namespace haptic::cli {
 namespace {
-
-
 
 void write_json(const std::string& file, const nlohmann::json& report) {
   std::ofstream out(file);
@@ -37,12 +37,13 @@ void setup(CLI::App& app) {
     std::vector<std::string> scenes;
     std::vector<std::string> overrides;
     std::vector<std::string> plugin_paths;
-    std::string stabilizers, stiffness, json, csv, plots, shard;
+    std::string stabilizers, stiffness, json, csv, plots, shard, plot_format = "png";
     int seeds = 0;
     int operators = 0;
     int jobs = 0;
     bool no_progress = false;
     std::string merge_out;
+    std::string labels_scene;
     std::string scenes_dir = "scenes";
     std::vector<std::string> merge_in;
   };
@@ -62,7 +63,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
   cmd->add_option("--json", o->json, "Write the report (SI units) to this file")->type_name("FILE");
   cmd->add_option("--csv", o->csv, "Write each run's per-tick log into this directory")->type_name("DIR");
-  cmd->add_option("--plots", o->plots, "Draw PNG and SVG figures (gnuplot) into this directory")->type_name("DIR");
+  cmd->add_option("--plots", o->plots, "Draw figures (gnuplot) into this directory")->type_name("DIR");
+  cmd->add_option("--plot-format", o->plot_format, "png (default), svg, or png,svg")->type_name("FORMAT");
   cmd->add_option("--jobs,-j", o->jobs, "Parallel runs (default: the number of cores)");
   cmd->add_option("--shard", o->shard, "Run only slice I of N (1 <= I <= N); join slices with `bench merge`")
       ->type_name("I/N");
@@ -71,12 +73,21 @@ void setup(CLI::App& app) {
   auto* merge = cmd->add_subcommand("merge", "Join the JSON reports of --shard slices into one report");
   merge->add_option("out", o->merge_out, "Merged report to write")->required();
   merge->add_option("inputs", o->merge_in, "Slice reports")->required();
+  auto* labels = cmd->add_subcommand(
+      "labels", "List the stabilizer labels a bench can name (the standard ones, and a scene's own _bench.settings)");
+  labels->add_option("scene", o->labels_scene, "A scene whose own labels to add")->type_name("SCENE");
+  labels->callback([o] {
+    nlohmann::json settings = bench::standard_labels();
+    if (!o->labels_scene.empty()) settings = bench::load_bench_scene(o->labels_scene, {}).bench["settings"];
+    std::fputs(bench::labels_table(settings).c_str(), stdout);
+  });
   auto* validate = cmd->add_subcommand(
       "validate", "Score the stability classifier on its labelled cases (docs/metrics.md, \"Validation\")");
   validate->add_option("--scenes-dir", o->scenes_dir, "The project's scenes/ folder (default: scenes)")->type_name("DIR");
   validate->add_option("--json", o->json, "Write every case and its verdict to this file")->type_name("FILE");
   validate->add_option("--jobs,-j", o->jobs, "Parallel cases (default: the number of cores)");
   validate->callback([o] {
+    prepare_output_file(o->json, "--json");
     SceneOptions so;
     so.plugin_paths = o->plugin_paths;
     bench::ValidationOptions vo;
@@ -90,6 +101,7 @@ void setup(CLI::App& app) {
   });
 
   merge->callback([o] {
+    prepare_output_file(o->merge_out, "bench merge");
     std::vector<nlohmann::json> reports;
     for (const auto& f : o->merge_in) reports.push_back(bench::read_json_file(f));
     const nlohmann::json merged = bench::merge_reports(reports);
@@ -99,9 +111,14 @@ void setup(CLI::App& app) {
                 o->merge_out.c_str());
   });
 
-  cmd->callback([o, cmd, merge, validate] {
-    if (merge->parsed() || validate->parsed()) return;
+  cmd->callback([o, cmd, merge, validate, labels] {
+    if (merge->parsed() || validate->parsed() || labels->parsed()) return;
     if (o->scenes.empty()) throw Error("bench: give at least one scene file (or `bench merge OUT IN...`)");
+    prepare_output_file(o->json, "--json");
+    prepare_output_dir(o->csv, "--csv");
+    const auto formats = bench::plot_formats(o->plot_format, "--plot-format");
+    prepare_output_dir(o->plots, "--plots");
+    if (!o->plots.empty()) bench::check_gnuplot("--plots");
     SceneOptions so;
     so.plugin_paths = o->plugin_paths;
     PluginRegistry& reg = registry(so);
@@ -114,6 +131,7 @@ void setup(CLI::App& app) {
     request.operators = o->operators;
     request.overrides = o->overrides;
     bench::BenchPlan plan = bench::plan_bench(o->scenes, request, reg);
+    for (const auto& b : plan.scenes) check_override_units(b.scene, o->overrides, reg);
     const auto& scenes = plan.scenes;
     const auto& matrix = plan.matrix;
     const auto& all = plan.runs;
@@ -127,13 +145,10 @@ void setup(CLI::App& app) {
     bench::RunnerOptions ro;
     ro.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     ro.progress = !o->no_progress;
-    if (!o->csv.empty()) {
-      std::filesystem::create_directories(o->csv);
-      ro.csv_dir = o->csv;
-    }
+    if (!o->csv.empty()) ro.csv_dir = o->csv;
     std::unique_ptr<bench::PlotWriter> plots;
     if (!o->plots.empty()) {
-      plots = std::make_unique<bench::PlotWriter>(o->plots);
+      plots = std::make_unique<bench::PlotWriter>(o->plots, formats);
       ro.on_run = [&plots](const bench::RunSpec& run, const Scene& scene, const bench::RunOutcome& outcome) {
         plots->add_run(run, scene, outcome);
       };
@@ -155,8 +170,10 @@ void setup(CLI::App& app) {
                 wall, ro.jobs);
     if (!o->json.empty()) write_json(o->json, report);
     if (plots) {
-      const auto files = plots->draw();
-      std::printf("plots: %zu figure(s) in %s\n", files.size(), o->plots.c_str());
+      const auto drawing = std::chrono::steady_clock::now();
+      const auto files = plots->draw(ro.jobs);
+      std::printf("plots: %zu figure(s) in %s, drawn in %.2f s wall\n", files.size(), o->plots.c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - drawing).count());
     }
   });
 }

@@ -38,8 +38,25 @@ PluginRegistry& registry(const SceneOptions& options);
 // its plugin directories added to `registry`.
 bench::BenchScene load_bench(const SceneOptions& options, PluginRegistry& registry);
 
-// "a,b,,c" -> {"a", "b", "c"}: comma-separated option values.
+// "a, b,,c" -> {"a", "b", "c"}: comma-separated option values, spaces around them dropped.
 std::vector<std::string> split_list(const std::string& text);
+
+// A dimensional option value with its unit ("2 s", "2s", "0.8 N/mm"; a bare
+// 0 too), in SI. A bare number is refused with the expected unit and an
+// example (units.hpp, command_line_quantity). Throws Error.
+double quantity_option(const std::string& text, const char* si_unit, const std::string& option);
+
+// `value` when it is one of `choices`; else an Error naming the option, with
+// "did you mean" and the choices.
+const std::string& choice_option(const std::string& value, const std::vector<std::string>& choices,
+                                 const std::string& option);
+
+// Output paths, checked before any work so that a typo costs a message and
+// not a run. A file's folder must exist and the file must be writable (it
+// is not left behind when it was not there); a folder is created. Empty
+// paths are not asked for and pass. Throw Error naming the option.
+void prepare_output_file(const std::string& path, const std::string& option);
+void prepare_output_dir(const std::string& path, const std::string& option);
 
 // Exit with `code` after a message was printed.
 [[noreturn]] void exit_with(int code);

@@ -29,6 +29,7 @@ struct Options {
   std::size_t collision_ticks = 50000;
   std::string work_dir = "build/perf";
   std::string collision_cases = "scenes/perf/collision_cost.json";
+  std::string servo_duration = "10 s";
   double servo_duration_s = 10.0;
   std::string json;
 };
@@ -98,7 +99,8 @@ void setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
   cmd->add_option("scenes", o->scenes, "Scenes to measure (default: the flat wall, with a push and with a hand)");
   cmd->add_flag("--servo", o->servo, "Also run the real-time loop at 1 kHz and 10 kHz");
-  cmd->add_option("--servo-duration", o->servo_duration_s, "Seconds per rate for --servo (default 10)");
+  cmd->add_option("--servo-duration", o->servo_duration, "Time per rate for --servo, with its unit (default \"10 s\")")
+      ->type_name("TIME");
   cmd->add_flag("--collision", o->collision, "Measure the collision + proxy cost per tick instead");
   cmd->add_option("--collision-ticks", o->collision_ticks, "Timed ticks per collision case (default 50000)");
   cmd->add_option("--collision-cases", o->collision_cases,
@@ -108,6 +110,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--json", o->json, "Write the figures to this JSON file")->type_name("FILE");
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
   cmd->callback([o] {
+    o->servo_duration_s = quantity_option(o->servo_duration, "s", "--servo-duration");
+    prepare_output_file(o->json, "--json");
     SceneOptions scene_options;
     scene_options.plugin_paths = o->plugin_paths;
     PluginRegistry& registry = cli::registry(scene_options);

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "haptic/errors.hpp"
+#include "haptic/plausibility.hpp"
 #include "haptic/scene_builder.hpp"
 #include "haptic/simulation.hpp"
 #include "haptic/simulator.hpp"
@@ -42,7 +43,7 @@ void setup(CLI::App& app) {
   struct Options {
     SceneOptions scene;
     std::string stabilizer;
-    double duration_s = std::nan("");
+    std::string duration;
     bool fast = false;
     std::string record;
     std::string json;
@@ -51,7 +52,8 @@ void setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
   add_scene_options(*cmd, o->scene);
   cmd->add_option("--stabilizer", o->stabilizer, "Use this stabilizer plugin instead of the scene's");
-  cmd->add_option("--duration", o->duration_s, "Seconds to run (default: the scene's duration)");
+  cmd->add_option("--duration", o->duration, "How long to run, with its unit: \"2 s\" (default: the scene's duration)")
+      ->type_name("TIME");
   cmd->add_flag("--fast", o->fast, "Simulate as fast as possible (simulated devices only)");
   cmd->add_option("--record", o->record, "Write the per-tick log to this CSV file")->type_name("FILE.csv");
   cmd->add_option("--json", o->json, "Write the run's figures to this JSON file")->type_name("FILE");
@@ -60,18 +62,22 @@ void setup(CLI::App& app) {
                   "scene repeats until Stop, Ctrl-C or --duration (docs/view.md)")
       ->type_name("[HOST:]PORT");
   cmd->callback([o] {
+    const double duration_s = o->duration.empty() ? std::nan("") : quantity_option(o->duration, "s", "--duration");
+    prepare_output_file(o->record, "--record");
+    prepare_output_file(o->json, "--json");
     Scene scene = load(o->scene);
     PluginRegistry& reg = registry(o->scene);
     use_stabilizer(scene, o->stabilizer, reg);
     Simulator sim(build_rig(scene, reg));
     Rig& rig = sim.rig();
+    for (const auto& w : plausibility_warnings(scene, rig, reg)) std::fprintf(stderr, "haptic: warning: %s\n", w.c_str());
     for (std::size_t i = 0; i < rig.size(); ++i)
       if (o->fast && !rig.engine(i).device().simulation())
         throw Error("--fast needs simulated devices; \"" + scene.devices[i].device.plugin +
                     "\" is real hardware and runs in real time");
 
     RunOptions run_options;
-    run_options.duration_s = std::isnan(o->duration_s) ? scene.duration_s : o->duration_s;
+    run_options.duration_s = std::isnan(duration_s) ? scene.duration_s : duration_s;
     if (!(run_options.duration_s > 0)) throw Error("--duration must be positive");
     run_options.realtime = !o->fast;
     const bool view = !o->view.empty();
@@ -87,7 +93,7 @@ void setup(CLI::App& app) {
         run_options.repeat_every_s = scene.duration_s;
         run_options.repeat_seed = scene.seed;
       }
-      if (std::isnan(o->duration_s)) {
+      if (std::isnan(duration_s)) {
         if (!o->record.empty()) throw Error("--record with --view needs --duration (the run has no end of its own)");
         run_options.duration_s = kUntilStopped_s;
       }

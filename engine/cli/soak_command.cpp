@@ -11,6 +11,7 @@
 #include "haptic/bench/report/progress_bar.hpp"
 #include "haptic/bench/perf/soak.hpp"
 #include "haptic/bench/report/table.hpp"
+#include "haptic/errors.hpp"
 #include "haptic/support/allocation_counter.hpp"
 
 namespace haptic::cli {
@@ -21,7 +22,8 @@ void setup(CLI::App& app) {
                                          "and check memory, energy balance, allocations and swap steps");
   struct Options {
     SceneOptions scene;
-    double hours = 24.0, swap_every_s = 5.0;
+    double hours = 24.0;
+    std::string swap_every = "5 s";
     int operators = 20;
     std::string stabilizers, json;
     bool no_progress = false;
@@ -30,19 +32,22 @@ void setup(CLI::App& app) {
   add_scene_options(*cmd, o->scene);
   cmd->add_option("--hours", o->hours, "Simulated hours of servo ticks (default 24: 86.4 M ticks at 1 kHz)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--swap-every", o->swap_every_s, "Seconds between stabilizer swaps (default 5; 0 = none)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--swap-every", o->swap_every, "Time between stabilizer swaps, with its unit (default \"5 s\"; 0 = none)")
+      ->type_name("TIME");
   cmd->add_option("--stabilizers", o->stabilizers, "Labels the swaps cycle through (default: the scene's _bench list)");
   cmd->add_option("--operators", o->operators, "Population samples, one per scene-long segment (default 20)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--json", o->json, "Write the figures (SI units) to this file")->type_name("FILE");
   cmd->add_flag("--no-progress", o->no_progress, "No progress bar");
   cmd->callback([o] {
+    const double swap_every_s = quantity_option(o->swap_every, "s", "--swap-every");
+    if (swap_every_s < 0) throw Error("--swap-every \"" + o->swap_every + "\": expected a time >= 0");
+    prepare_output_file(o->json, "--json");
     PluginRegistry& reg = registry(o->scene);
     const bench::BenchScene b = load_bench(o->scene, reg);
     bench::SoakOptions s;
     s.simulated_s = o->hours * 3600.0;
-    s.swap_every_s = o->swap_every_s;
+    s.swap_every_s = swap_every_s;
     s.operators = o->operators;
     s.stabilizers = split_list(o->stabilizers);
     bench::ProgressBar bar(1000, "soak", !o->no_progress);

@@ -27,7 +27,7 @@ void setup(CLI::App& app) {
     std::string address = "8080";
     double speed = 1.0;
     bool paused = false;
-    double serve_s = 0.0;
+    std::string serve_for = "0 s";
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("log", o->log, "The log, a CSV of haptic run --record")->required()->type_name("LOG.csv");
@@ -39,8 +39,10 @@ void setup(CLI::App& app) {
       ->type_name("[HOST:]PORT");
   cmd->add_option("--speed", o->speed, "Playback speed, 0.01 to 100 (1 = real time)");
   cmd->add_flag("--paused", o->paused, "Start paused");
-  cmd->add_option("--serve-for", o->serve_s, "Stop serving after this many seconds (0 = until Ctrl-C)");
+  cmd->add_option("--serve-for", o->serve_for, "Stop serving after this time, with its unit: \"30 s\" (0 = until Ctrl-C)")
+      ->type_name("TIME");
   cmd->callback([o] {
+    const double serve_s = quantity_option(o->serve_for, "s", "--serve-for");
     std::optional<Scene> scene;
     if (!o->scene.scene.empty()) scene = load(o->scene);
     view::LogSource source(o->log, scene ? &*scene : nullptr, o->device);
@@ -55,8 +57,8 @@ void setup(CLI::App& app) {
     std::fflush(stdout);
     std::signal(SIGINT, on_view_signal);
     std::signal(SIGTERM, on_view_signal);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o->serve_s);
-    while (!g_stop.load() && (o->serve_s <= 0 || std::chrono::steady_clock::now() < until))
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(serve_s);
+    while (!g_stop.load() && (serve_s <= 0 || std::chrono::steady_clock::now() < until))
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

@@ -93,15 +93,22 @@ class BenchRuns(list):
     """The runs of a bench, one dict per run (SI; what ``--json`` has under
     "runs"), so that ``pandas.DataFrame(runs)`` takes it as is.
 
-    ``.cells`` holds the per-cell statistics ("cells" of the JSON, one dict
-    per scene x stiffness x stabilizer), ``.report`` the whole report, equal
-    to the file ``haptic bench --json`` writes for the same matrix, and
-    ``.table()`` the CLI's side-by-side table.
+    ``.units`` maps every numeric field of a run to its SI unit (the
+    report's "units": ``units["displayed_stiffness"] == "N/m"``, nested
+    fields as ``"objects.rate_hardness"``); the names are the report's, the
+    unit is in this schema rather than in the name (the per-tick log puts
+    it in the name: ``fx_N``). With pandas: ``df = pandas.DataFrame(runs);
+    df.attrs["units"] = runs.units``. ``.cells`` holds the per-cell
+    statistics ("cells" of the JSON, one dict per scene x stiffness x
+    stabilizer), ``.report`` the whole report, equal to the file ``haptic
+    bench --json`` writes for the same matrix, and ``.table()`` the CLI's
+    side-by-side table.
     """
 
     def __init__(self, report):
         super().__init__(report["runs"])
         self.report = report
+        self.units = report["units"]
         self.cells = report["cells"]
 
     def table(self):

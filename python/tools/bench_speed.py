@@ -40,7 +40,7 @@ class PySpring(haptic.Stabilizer):
 
 
 def cli_speed(cli, scene, duration, record):
-    args = [cli, "run", scene, "--fast", "--duration", str(duration)]
+    args = [cli, "run", scene, "--fast", "--duration", f"{duration} s"]
     if record:
         args += ["--record", os.devnull]
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout

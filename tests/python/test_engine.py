@@ -28,7 +28,7 @@ def same_bits(a, b):
 @pytest.mark.parametrize("scene_file, extra", [(FLAT_WALL, []), (FLAT_SURFACE, ["--stabilizer", "sfa"])])
 def test_run_equals_cli_record_to_the_last_bit(cli, tmp_path, scene_file, extra):
     out = tmp_path / "cli.csv"
-    subprocess.run([cli, "run", scene_file, "--fast", "--record", str(out), "--duration", "3"] + extra,
+    subprocess.run([cli, "run", scene_file, "--fast", "--record", str(out), "--duration", "3 s"] + extra,
                    check=True, capture_output=True)
     expected = read_csv(out)
     engine = haptic.Engine.from_scene(haptic.load_scene(scene_file),

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "haptic/bench/runner/stabilizer_labels.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/scene_builder.hpp"
@@ -66,6 +67,7 @@ SoakReport run_soak(const BenchScene& base, PluginRegistry& registry, const Soak
     for (const auto& l : base.bench["stabilizers"]) labels.push_back(l.get<std::string>());
   if (labels.empty()) labels.push_back(base.scene.devices[0].stabilizer.plugin);
   const nlohmann::json settings = base.bench.value("settings", nlohmann::json::object());
+  for (const auto& l : labels) check_label(l, settings, registry, base.file.string());
   if (!(base.scene.duration_s > 0.0)) throw SceneError(base.file.string() + ": duration: a soak needs one > 0");
   SharedRegistry shared{registry, {}};
 

@@ -8,6 +8,7 @@
 
 #include "haptic/bench/runner/cell_statistics.hpp"
 #include "haptic/bench/metrics/least_squares.hpp"
+#include "haptic/bench/report/record_units.hpp"
 #include "haptic/bench/report/table.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/scene.hpp"
@@ -19,7 +20,7 @@ nlohmann::json make_report(const std::vector<SceneMatrix>& matrix, std::size_t r
   nlohmann::json bench = {{"matrix", to_json(matrix)}, {"runs_total", runs_total}};
   if (shard) bench["shard"] = std::to_string(shard->index) + "/" + std::to_string(shard->count);
   nlohmann::json all = std::move(runs);
-  return {{"bench", bench}, {"cells", cells(all)}, {"runs", std::move(all)}};
+  return {{"bench", bench}, {"units", run_record_units()}, {"cells", cells(all)}, {"runs", std::move(all)}};
 }
 
 nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports) {
@@ -51,7 +52,8 @@ nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports) {
   }
   nlohmann::json ordered = nlohmann::json::array();
   for (auto& [i, run] : runs) ordered.push_back(run);
-  return {{"bench", {{"matrix", matrix}, {"runs_total", total}}}, {"cells", cells(ordered)}, {"runs", ordered}};
+  return {{"bench", {{"matrix", matrix}, {"runs_total", total}}}, {"units", run_record_units()},
+          {"cells", cells(ordered)}, {"runs", ordered}};
 }
 
 namespace {

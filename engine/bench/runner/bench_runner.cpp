@@ -10,6 +10,7 @@
 
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/report/progress_bar.hpp"
+#include "haptic/bench/runner/stabilizer_labels.hpp"
 #include "haptic/engine.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/scene_builder.hpp"
@@ -57,6 +58,8 @@ BenchScene load_bench_scene(const std::filesystem::path& file, const std::vector
   const auto& doc = b.scene.resolved;
   if (doc.contains("_bench") && doc["_bench"].is_object()) b.bench = doc["_bench"];
   if (doc.contains("_claims") && doc["_claims"].is_array()) b.claims = doc["_claims"];
+  // Every scene knows the standard labels (sfa_budget, ...) beside its own.
+  b.bench["settings"] = with_standard_labels(b.bench.value("settings", nlohmann::json::object()));
   return b;
 }
 
@@ -89,8 +92,7 @@ SceneMatrix scene_matrix(const BenchScene& b, const std::string& file, const Mat
       if (p.kind == PluginKind::stabilizer) m.stabilizers.push_back(p.name);
     std::sort(m.stabilizers.begin(), m.stabilizers.end());
   }
-  for (const auto& s : m.stabilizers)  // unknown names fail here
-    registry.get(PluginKind::stabilizer, plugin_of(s, settings));
+  for (const auto& s : m.stabilizers) check_label(s, settings, registry, file);  // unknown names fail here
   if (request.stiffness) m.stiffness = *request.stiffness;
   else if (b.bench.contains("stiffness")) m.stiffness = stiffness_list_from_json(b.bench["stiffness"], file + ": _bench.stiffness");
   else m.stiffness = {std::nan("")};
@@ -105,7 +107,10 @@ SceneMatrix scene_matrix(const BenchScene& b, const std::string& file, const Mat
       throw Error(file + ": " + std::to_string(m.operators) + " operators: " + e.what());
     }
   }
-  m.settings = settings;
+  // The settings of the labels that run (the report records them, not every label known).
+  m.settings = nlohmann::json::object();
+  for (const auto& s : m.stabilizers)
+    if (settings.contains(s)) m.settings[s] = settings[s];
   return m;
 }
 

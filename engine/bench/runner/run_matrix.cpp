@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include <limits>
@@ -57,33 +58,41 @@ std::string trim(std::string s) {
 }
 }  // namespace
 
-std::vector<double> parse_stiffness_list(const std::string& text) {
+std::vector<double> parse_quantity_list(const std::string& text, const char* si_unit, const std::string& option,
+                                        bool scene_allowed) {
   std::vector<std::string> items;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) items.push_back(trim(item));
-  // A unit written once at the end: "1,3,5 N/mm".
+  // A unit written once at the end ("1,3,5 N/mm", "1,3,5N/mm") applies to every bare number.
+  const auto number_end = [](const std::string& item) {
+    double v = 0;
+    const char* first = item.data() + (item.starts_with('+') ? 1 : 0);
+    return static_cast<std::size_t>(std::from_chars(first, item.data() + item.size(), v).ptr - item.data());
+  };
   std::string unit;
-  if (!items.empty()) {
-    const std::string& last = items.back();
-    const auto space = last.find(' ');
-    if (space != std::string::npos) unit = trim(last.substr(space + 1));
-  }
+  if (!items.empty()) unit = trim(items.back().substr(number_end(items.back())));
   std::vector<double> out;
   for (const auto& item : items) {
-    if (item == "scene") {
+    if (scene_allowed && item == "scene") {
       out.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    const bool has_unit = item.find_first_not_of("0123456789.eE+-") != std::string::npos;
+    const bool has_unit = number_end(item) < item.size();
     const std::string text_item = has_unit || unit.empty() ? item : item + " " + unit;
+    if (needs_unit(nlohmann::json(text_item), si_unit))
+      throw Error(needs_unit_message(option + " \"" + text + "\"", text, si_unit, option + " "));
     try {
-      out.push_back(to_si(nlohmann::json(text_item), "N/m", "--stiffness"));
+      out.push_back(to_si(nlohmann::json(text_item), si_unit, option));
     } catch (const std::exception& e) {
-      throw Error(std::string("--stiffness \"") + text + "\": " + e.what());
+      throw Error(option + " \"" + text + "\": " + e.what());
     }
   }
-  if (out.empty()) throw Error("--stiffness: empty list");
+  if (out.empty()) throw Error(option + ": empty list");
   return out;
+}
+
+std::vector<double> parse_stiffness_list(const std::string& text) {
+  return parse_quantity_list(text, "N/m", "--stiffness", true);
 }
 
 std::vector<double> stiffness_list_from_json(const nlohmann::json& list, const std::string& where) {

@@ -1,5 +1,6 @@
 #include "haptic/bench/runner/stability_map.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,27 +26,53 @@ MapAxis parse_map_axis(const std::string& text, const std::string& option) {
   for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
   if (parts.size() < 2 || parts.size() > 3)
     throw Error(option + " " + text + ": expected LO:HI or LO:HI:N after the path");
-  double lo = 0, hi = 0;
+  // Each part: a number and the unit after it ("" when bare).
+  const auto split = [](const std::string& part) {
+    const auto first = part.find_first_not_of(' ');
+    const std::string p = first == std::string::npos ? part : part.substr(first);
+    double v = 0;
+    const char* begin = p.data() + (p.starts_with('+') ? 1 : 0);
+    const auto used = static_cast<std::size_t>(std::from_chars(begin, p.data() + p.size(), v).ptr - p.data());
+    const auto unit_first = p.find_first_not_of(' ', used);
+    return std::pair<std::string, std::string>(p.substr(0, used),
+                                               unit_first == std::string::npos ? "" : p.substr(unit_first));
+  };
+  auto [lo_number, lo_unit] = split(parts[0]);
+  auto [hi_number, hi_unit] = split(parts[1]);
   int n = 8;
   try {
-    lo = parse_quantity(parts[0]).si;
-    hi = parse_quantity(parts[1]).si;
     if (parts.size() == 3) {
+      const auto [count, end_unit] = split(parts[2]);
       std::size_t used = 0;
-      n = std::stoi(parts[2], &used);
-      if (used != parts[2].size()) throw std::invalid_argument("junk");
+      n = std::stoi(count, &used);
+      if (used != count.size() || count.empty()) throw std::invalid_argument("N is not a whole number");
+      if (!end_unit.empty() && hi_unit.empty()) hi_unit = end_unit;
     }
+    if (lo_unit.empty()) lo_unit = hi_unit;
+    a.unit = hi_unit.empty() ? lo_unit : hi_unit;
+    const auto value = [](const std::string& number, const std::string& unit) {
+      return parse_quantity(unit.empty() ? number : number + " " + unit).si;
+    };
+    const double lo = value(lo_number, lo_unit), hi = value(hi_number, hi_unit);
+    if (!(hi > lo) || n < 2 || n > 100)
+      throw Error(option + " " + text + ": need LO < HI and 2 <= N <= 100");
+    const bool log = lo > 0 && hi / lo >= 10;
+    for (int i = 0; i < n; ++i) {
+      const double f = static_cast<double>(i) / (n - 1);
+      a.values.push_back(log ? lo * std::pow(hi / lo, f) : lo + f * (hi - lo));
+    }
+  } catch (const UnitError& e) {
+    throw Error(option + " " + text + ": " + e.what());
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception& e) {
     throw Error(option + " " + text + ": " + e.what());
   }
-  if (!(hi > lo) || n < 2 || n > 100)
-    throw Error(option + " " + text + ": need LO < HI and 2 <= N <= 100");
-  const bool log = lo > 0 && hi / lo >= 10;
-  for (int i = 0; i < n; ++i) {
-    const double f = static_cast<double>(i) / (n - 1);
-    a.values.push_back(log ? lo * std::pow(hi / lo, f) : lo + f * (hi - lo));
-  }
   return a;
+}
+
+double axis_scale(const MapAxis& axis) {
+  return axis.unit.empty() ? 1.0 : parse_quantity("1 " + axis.unit).si;
 }
 
 namespace {
@@ -105,14 +132,15 @@ nlohmann::json stability_map(const std::filesystem::path& file, const MapAxis& x
   if (!any && !out.empty()) throw Error("map: " + out.front()["error"].get<std::string>());
   return {{"map",
            {{"scene", file.generic_string()},
-            {"x", {{"path", x.path}, {"values", x.values}}},
-            {"y", {{"path", y.path}, {"values", y.values}}},
+            {"x", {{"path", x.path}, {"values", x.values}, {"unit", x.unit}}},
+            {"y", {{"path", y.path}, {"values", y.values}, {"unit", y.unit}}},
             {"stabilizers", o.stabilizers},
             {"overrides", o.overrides}}},
           {"points", out}};
 }
 
-std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const std::filesystem::path& dir,
+                                             const std::vector<std::string>& formats) {
   namespace fs = std::filesystem;
   fs::create_directories(dir / "data");
   static const char* kinds[] = {"none", "bouncing", "growing", "limit_cycle", "force_chatter", "fault"};
@@ -123,16 +151,22 @@ std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const st
     return 6;
   };
   const auto& m = map["map"];
-  const std::string xp = m["x"]["path"], yp = m["y"]["path"];
+  // The axes in the units they were written in ("N/mm"), not in SI.
+  const auto axis_of = [](const nlohmann::json& a) {
+    MapAxis axis{a["path"].get<std::string>(), a["values"].get<std::vector<double>>(), a.value("unit", "")};
+    return axis;
+  };
+  const MapAxis xa = axis_of(m["x"]), ya = axis_of(m["y"]);
+  const auto label = [](const MapAxis& a) { return a.path + (a.unit.empty() ? "" : " [" + a.unit + "]"); };
   std::vector<fs::path> made;
-  for (const auto& label : m["stabilizers"]) {
-    const std::string stab = label.get<std::string>();
+  for (const auto& label_json : m["stabilizers"]) {
+    const std::string stab = label_json.get<std::string>();
     std::string stem = "map_" + stab;
     const fs::path data = dir / "data" / (stem + ".dat");
     {
       std::ofstream d(data);
       // Grid indices, not values: the image needs a regular grid and an axis may be log-spaced.
-      d << "# i j code (0 stable, 1 bouncing, 2 growing, 3 limit cycle, 4 force chatter, 5 fault, 6 error) x y\n";
+      d << "# i j code (0 stable, 1 bouncing, 2 growing, 3 limit cycle, 4 force chatter, 5 fault, 6 error) x y (SI)\n";
       const auto index_of = [](const nlohmann::json& values, double v) {
         for (std::size_t i = 0; i < values.size(); ++i)
           if (values[i].get<double>() == v) return i;
@@ -147,25 +181,24 @@ std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const st
           << " " << code(p) << " " << p["x"].get<double>() << " " << p["y"].get<double>() << "\n";
       }
     }
-    for (const char* kind : {"png", "svg"}) {
-      const fs::path script = dir / "data" / (stem + "_" + kind + ".gp");
-      const fs::path out = dir / (stem + "." + kind);
+    for (const auto& format : formats) {
+      const fs::path script = dir / "data" / (stem + "_" + format + ".gp");
+      const fs::path out = dir / (stem + "." + format);
       std::ofstream s(script);
-      const auto tics = [&](const char* axis, const nlohmann::json& values) {
+      const auto tics = [&](const char* axis, const MapAxis& a) {
+        const double scale = axis_scale(a);
         std::string t = std::string("set ") + axis + "tics (";
-        for (std::size_t i = 0; i < values.size(); ++i) {
+        for (std::size_t i = 0; i < a.values.size(); ++i) {
           char b[48];
-          std::snprintf(b, sizeof b, "%s'%.3g' %zu", i ? ", " : "", values[i].get<double>(), i);
+          std::snprintf(b, sizeof b, "%s'%.3g' %zu", i ? ", " : "", a.values[i] / scale, i);
           t += b;
         }
         return t + ")\n";
       };
-      s << "set terminal " << (std::string(kind) == "png" ? "pngcairo" : "svg") << " size 1000,700 font 'Sans,11'\n"
-        << "set output '" << out.string() << "'\nset termoption noenhanced\n"
+      s << gnuplot_terminal(format, 1000, 700, 11) << "set output '" << out.string() << "'\n"
         << "set title 'Stability map: " << stab << " on " << m["scene"].get<std::string>() << "'\n"
-        << "set xlabel '" << xp << " [SI]'\nset ylabel '" << yp << " [SI]'\n"
-        << tics("x", m["x"]["values"]) << tics("y", m["y"]["values"])
-        << "set xrange [-0.5:" << m["x"]["values"].size() - 0.5 << "]\nset yrange [-0.5:" << m["y"]["values"].size() - 0.5
+        << "set xlabel '" << label(xa) << "'\nset ylabel '" << label(ya) << "'\n" << tics("x", xa) << tics("y", ya)
+        << "set xrange [-0.5:" << xa.values.size() - 0.5 << "]\nset yrange [-0.5:" << ya.values.size() - 0.5
         << "]\nset rmargin 18\n"
         << "set cbrange [-0.5:6.5]\nset palette maxcolors 7 defined (0 '#2e7d32', 1 '#f9a825', 2 '#c62828', "
            "3 '#6a1b9a', 4 '#1565c0', 5 '#424242', 6 '#9e9e9e')\n"
@@ -174,6 +207,7 @@ std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const st
         << "plot '" << data.string() << "' using 1:2:3 with image\n";
       s.close();
       run_gnuplot(script);
+      if (format == "svg") strip_empty_groups(out);
       made.push_back(out);
     }
   }

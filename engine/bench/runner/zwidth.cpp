@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -160,12 +161,13 @@ std::string zwidth_table(const std::vector<ZWidthCell>& cells) {
   return t.render();
 }
 
-std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells,
-                                                const std::filesystem::path& dir) {
+std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells, const std::filesystem::path& dir,
+                                                const ZWidthOptions& o, const std::vector<std::string>& formats) {
   namespace fs = std::filesystem;
   fs::create_directories(dir / "data");
   std::map<std::string, std::vector<const ZWidthCell*>> by_device;
   for (const auto& c : cells) by_device[c.device].push_back(&c);
+  const double lo = o.k_min_N_per_m * 1e-3, hi = o.k_max_N_per_m * 1e-3;
   std::vector<fs::path> made;
   for (const auto& [device, list] : by_device) {
     std::string stem = "zwidth_" + device;
@@ -176,43 +178,68 @@ std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& c
       if (std::find(stabs.begin(), stabs.end(), c->stabilizer) == stabs.end()) stabs.push_back(c->stabilizer);
     const fs::path data = dir / "data" / (stem + ".dat");
     {
+      // A censored search (stable even at K_max, or unstable already at K_min) is no measurement: its own
+      // columns, so that it is drawn as a bound and not as a bar of that height.
       std::ofstream d(data);
-      d << "# one block per stabilizer: B_N_s_per_m K_max_N_per_mm K_unstable_N_per_mm bound_N_per_mm\n";
+      d << "# one block per stabilizer, N/mm: B_N_s_per_m K_max K_max_censored_at_search_top K_unstable "
+           "below_search_bottom felt_k_d felt_q1 felt_q3 bound_2(b_m-B)/T\n";
+      const auto v = [](double x) { return std::isfinite(x) ? x : NAN; };
       for (const auto& s : stabs) {
         d << "# " << s << "\n";
-        for (auto* c : list)
-          if (c->stabilizer == s) {
-            const double ks = std::isnan(c->k_stable_N_per_m) ? 0.0 : c->k_stable_N_per_m * 1e-3;
-            d << c->damping_N_s_per_m << " " << ks << " "
-              << (std::isnan(c->k_unstable_N_per_m) ? ks : c->k_unstable_N_per_m * 1e-3) << " "
-              << c->passivity_bound_N_per_m * 1e-3 << "\n";
-          }
+        for (auto* c : list) {
+          if (c->stabilizer != s) continue;
+          const bool top = std::isnan(c->k_unstable_N_per_m) && std::isfinite(c->k_stable_N_per_m);
+          const bool bottom = std::isnan(c->k_stable_N_per_m);
+          const double ks = c->k_stable_N_per_m * 1e-3;
+          d << c->damping_N_s_per_m << " " << v(top || bottom ? NAN : ks) << " " << v(top ? ks : NAN) << " "
+            << v(c->k_unstable_N_per_m * 1e-3) << " " << v(bottom ? lo : NAN) << " "
+            << v(c->displayed_median_N_per_m * 1e-3) << " " << v(c->displayed_q1_N_per_m * 1e-3) << " "
+            << v(c->displayed_q3_N_per_m * 1e-3) << " " << v(c->passivity_bound_N_per_m * 1e-3) << "\n";
+        }
         d << "\n\n";
       }
     }
     const bool single_b = list.size() == stabs.size();
-    for (const char* kind : {"png", "svg"}) {
-      const fs::path script = dir / "data" / (stem + "_" + kind + ".gp");
-      const fs::path out = dir / (stem + "." + kind);
+    char search[160];
+    std::snprintf(search, sizeof search, "largest K stable for %.0f %% of %d hands (searched %g to %g N/mm)",
+                  100.0 * o.min_stable_fraction, o.operators, lo, hi);
+    for (const auto& format : formats) {
+      const fs::path script = dir / "data" / (stem + "_" + format + ".gp");
+      const fs::path out = dir / (stem + "." + format);
       std::ofstream s(script);
-      s << "set terminal " << (std::string(kind) == "png" ? "pngcairo" : "svg") << " size 1000,600 font 'Sans,11'\n"
-        << "set output '" << out.string() << "'\nset termoption noenhanced\nset grid\nset logscale y\n"
-        << "set ylabel 'largest stable K [N/mm]'\nset title 'Z-width on " << device
-        << " (bars: stable .. unstable bracket)'\n";
+      const std::string d = "'" + data.string() + "'";
+      s << gnuplot_terminal(format, 1100, 650, 11) << "set output '" << out.string()
+        << "'\nset grid ytics\nset logscale y\nset datafile missing NaN\n"
+        << "set ylabel 'stiffness [N/mm]'\nset title 'Z-width on " << device << ": " << search << "'\n"
+        << "set key outside bottom center horizontal\nset yrange [" << lo / 2 << ":" << hi * 2 << "]\n";
       if (single_b) {
-        s << "set style fill solid 0.6\nset boxwidth 0.6\nset xrange [-0.5:" << stabs.size() - 0.5 << "]\n"
-          << "set yrange [0.05:*]\nset key top left\nset xtics (";
+        // Per stabilizer: K_max (a bar; hatched and marked >= when the search never found it unstable; a
+        // triangle at K_min when unstable there already), and beside it the stiffness the hands felt at K_max.
+        s << "set style fill solid 0.7 border -1\nset boxwidth 0.36\nset xrange [-0.6:" << stabs.size() - 0.4
+          << "]\nset xtics (";
         for (std::size_t i = 0; i < stabs.size(); ++i) s << (i ? ", " : "") << "'" << stabs[i] << "' " << i;
-        s << ") rotate by -30\nplot '" << data.string() << "' using (column(-2)):2 with boxes title 'K_max', '' using (column(-2)):2:2:3 with yerrorbars lc rgb 'black' pt 0 title 'bracket', '' using (column(-2)):4 with points pt 5 ps 1.5 title '2(b_m - B)/T'\n";
+        s << ") rotate by -30\n"
+          << "plot " << d << " using (column(-2) - 0.19):2 with boxes lc rgb '#1f77b4' title 'K_max (stable .. unstable bracket)', "
+          << d << " using (column(-2) - 0.19):2:2:4 with yerrorbars lc rgb 'black' pt 0 notitle, "
+          << d << " using (column(-2) - 0.19):3 with boxes fs pattern 4 lc rgb '#1f77b4' title 'stable at the search top: K_max >= this', "
+          << d << " using (column(-2) - 0.19):3:(sprintf('>= %g', $3)) with labels offset 0,0.8 notitle, "
+          << d << " using (column(-2) - 0.19):5 with points pt 11 ps 2 lc rgb '#d62728' title 'unstable at the search bottom: K_max < this', "
+          << d << " using (column(-2) - 0.19):5:(sprintf('< %g', $5)) with labels offset 0,-1.2 notitle, "
+          << d << " using (column(-2) + 0.19):6 with boxes lc rgb '#2ca02c' title 'felt k_d at K_max (median, IQR)', "
+          << d << " using (column(-2) + 0.19):6:7:8 with yerrorbars lc rgb 'black' pt 0 notitle, "
+          << d << " using (column(-2)):9 with points pt 5 ps 1.2 lc rgb 'black' title '2(b_m - B)/T'\n";
       } else {
-        s << "set xlabel 'virtual damping B [N*s/m]'\nset key outside right\nplot ";
+        s << "set xlabel 'virtual damping B [N*s/m]'\nplot ";
         for (std::size_t i = 0; i < stabs.size(); ++i)
-          s << (i ? ", " : "") << "'" << data.string() << "' index " << i << " using 1:2 with linespoints lw 2 title '"
-            << stabs[i] << "'";
-        s << ", '" << data.string() << "' index 0 using 1:4 with lines dt 2 lc rgb 'black' title '2(b_m - B)/T'\n";
+          s << (i ? ", " : "") << d << " index " << i << " using 1:2 with linespoints lw 2 lt " << i + 1 << " title '"
+            << stabs[i] << "', " << d << " index " << i << " using 1:3 with points pt 9 ps 2 lt " << i + 1
+            << " title '" << stabs[i] << ": >= (search top)', " << d << " index " << i
+            << " using 1:6 with lines dt 2 lt " << i + 1 << " notitle";
+        s << ", " << d << " index 0 using 1:9 with lines dt 3 lc rgb 'black' title '2(b_m - B)/T'\n";
       }
       s.close();
       run_gnuplot(script);
+      if (format == "svg") strip_empty_groups(out);
       made.push_back(out);
     }
   }

@@ -6,7 +6,9 @@
 // messages, and every quantity is converted to SI before anyone reads it.
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -76,5 +78,10 @@ class BOOST_SYMBOL_VISIBLE Config {
 BOOST_SYMBOL_VISIBLE Config validate_config(const nlohmann::json& section, const ConfigKey* keys,
                                             std::size_t key_count, const std::string& where,
                                             const std::string& what);
+
+// The key of `keys` a path below a section names: "kv", or "position.1"
+// (one element of a vector key, returned as a quantity of its unit). Empty
+// when it names none: what a --set of that path writes is then not a key.
+BOOST_SYMBOL_VISIBLE std::optional<ConfigKey> find_key(std::span<const ConfigKey> keys, std::string_view path);
 
 }  // namespace haptic

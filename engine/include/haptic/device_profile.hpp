@@ -29,6 +29,9 @@ BOOST_SYMBOL_VISIBLE std::span<const ConfigKey> device_simulation_keys();
 BOOST_SYMBOL_VISIBLE std::vector<ConfigKey> device_keys(std::span<const ConfigKey> own);
 
 // DeviceInfo from a validated device configuration (profile keys in SI).
-BOOST_SYMBOL_VISIBLE DeviceInfo device_info_from_config(const Config& config);
+// `derived` (PluginContext::derived) gets what each "auto" key stands for:
+// NaN for an unknown damping, mass or friction, max_force for the
+// continuous force, inf extents for an unbounded workspace.
+BOOST_SYMBOL_VISIBLE DeviceInfo device_info_from_config(const Config& config, nlohmann::json* derived = nullptr);
 
 }  // namespace haptic

@@ -25,8 +25,9 @@ namespace haptic {
 // 2: DeviceInfo has a workspace; 3: Device::input_ended(); 4: simulation,
 // recorded input and own scheduler became optional device capabilities, the
 // operator reaches a simulated device through its Simulation, ConfigKey has
-// min_exclusive.
-inline constexpr std::uint32_t kPluginAbiVersion = 4;
+// min_exclusive; 5: PluginContext::derived, Simulation::operator_key and
+// initial_position, OperatorSegment's plan (summary, duration).
+inline constexpr std::uint32_t kPluginAbiVersion = 5;
 
 enum class PluginKind : std::uint32_t { device = 1, collision = 2, stabilizer = 3 };
 
@@ -39,6 +40,10 @@ struct PluginContext {
   std::uint64_t seed = 1;                  // for randomized models (operator noise)
   const DeviceInfo* device = nullptr;      // collision + stabilizer: the device they serve
   std::span<const SceneObject> objects;    // collision: the scene's objects
+  // When set (`haptic validate`), the factory writes here, by key name, the
+  // value it derived for each key left "auto" (SI number, or JSON), so that
+  // what will run can be shown before it runs. Null otherwise.
+  nlohmann::json* derived = nullptr;
 };
 
 struct PluginDescriptor {

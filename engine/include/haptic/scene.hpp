@@ -35,6 +35,7 @@ struct SceneDevice {
 
 struct Scene {
   std::filesystem::path file;  // absolute path of the scene file
+  std::string source;          // the file as it was given, for messages
   std::string name;
   std::string description;
   double duration_s = 10.0;

@@ -5,13 +5,18 @@
 // written held (zero-order hold); the benchmark reads its exact energy
 // bookkeeping and asks it about its simulated operator, instead of reading
 // signal names or another plugin's JSON keys.
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
 #include <boost/config.hpp>
 #include <nlohmann/json.hpp>
+
+#include "haptic/config.hpp"
 
 namespace haptic {
 
@@ -33,6 +38,12 @@ struct OperatorSegment {
   std::string type;            // "approach", "press", "hold", ... ("end": after the script)
   bool holds_contact = false;  // the operator means to stay in contact during it
   int continues = -1;          // the segment this one continues (a hold after its press), -1 none
+  // The plan, for `haptic validate`'s timeline: what the segment does, in a
+  // person's units ("press to 1 N at 10 mm/s, at most 50 mm"), and how long
+  // it lasts when that is known before the run (NaN when contact decides,
+  // as for a press to a force).
+  std::string summary;
+  double duration_s = std::nan("");
 };
 
 // A hand drawn from the operator population (docs/operators.md,
@@ -85,6 +96,12 @@ class BOOST_SYMBOL_VISIBLE Simulation {
   virtual const OperatorDescription& operator_description() const;
   // The script segment the operator is in now (-1: no script); servo thread.
   virtual int operator_segment() const noexcept;
+  // The key of a path inside the operator section the simulation runs
+  // ("grip_damping", "script.2.depth", "force.1"), so that a --set of it is
+  // checked like any key; empty when the path names none.
+  virtual std::optional<ConfigKey> operator_key(std::string_view path) const;
+  // Where the handle starts, world frame, m (zero unless the model says).
+  virtual Eigen::Vector3d initial_position() const;
 };
 
 }  // namespace haptic

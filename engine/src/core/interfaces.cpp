@@ -37,6 +37,8 @@ const OperatorDescription& Simulation::operator_description() const {
   return none;
 }
 int Simulation::operator_segment() const noexcept { return -1; }
+std::optional<ConfigKey> Simulation::operator_key(std::string_view) const { return std::nullopt; }
+Eigen::Vector3d Simulation::initial_position() const { return Eigen::Vector3d::Zero(); }
 
 RecordedInput::~RecordedInput() = default;
 OwnScheduler::~OwnScheduler() = default;

@@ -62,7 +62,7 @@ std::vector<ConfigKey> device_keys(std::span<const ConfigKey> own) {
   return keys;
 }
 
-DeviceInfo device_info_from_config(const Config& config) {
+DeviceInfo device_info_from_config(const Config& config, nlohmann::json* derived) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   DeviceInfo info;
   info.model = config.string("model");
@@ -82,6 +82,17 @@ DeviceInfo device_info_from_config(const Config& config) {
     const Eigen::Vector3d centre = config.vector("workspace_center");
     info.workspace_min_m = centre - 0.5 * size;
     info.workspace_max_m = centre + 0.5 * size;
+  }
+  if (derived != nullptr) {
+    const auto report = [&](const char* key, const nlohmann::json& value) {
+      if (!config.has(key)) (*derived)[key] = value;
+    };
+    report("damping", info.damping_N_s_per_m);
+    report("mass", info.mass_kg);
+    report("friction", info.friction_N);
+    report("continuous_force", info.continuous_force_N);
+    const double inf = std::numeric_limits<double>::infinity();
+    report("workspace", nlohmann::json::array({inf, inf, inf}));
   }
   return info;
 }

@@ -9,6 +9,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "haptic/device_profile.hpp"
+#include "haptic/did_you_mean.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic {
@@ -28,11 +29,19 @@ bool looks_like_plugin(const fs::path& p) {
   return p.extension() == ".so" && p.filename().string().starts_with("libhaptic_");
 }
 
-std::string list_of(const std::vector<PluginInfo>& plugins, PluginKind kind) {
-  std::string out;
+std::vector<std::string> names_of(const std::vector<PluginInfo>& plugins, PluginKind kind) {
+  std::vector<std::string> out;
   for (const auto& p : plugins)
-    if (p.kind == kind) out += (out.empty() ? "" : ", ") + p.name;
-  return out.empty() ? "none" : out;
+    if (p.kind == kind) out.push_back(p.name);
+  return out;
+}
+
+// "found: a, b" or, with none at all, "found no stabilizer plugins" ("none" is a plugin's name too).
+std::string found_text(const std::vector<std::string>& names, PluginKind kind) {
+  if (names.empty()) return std::string("found no ") + to_string(kind) + " plugins";
+  std::string out = "found: ";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out;
 }
 
 }  // namespace
@@ -157,8 +166,10 @@ const PluginInfo& PluginRegistry::get(PluginKind kind, const std::string& name) 
   if (const auto* p = find()) return *p;
   if (!scanned_) scan();
   if (const auto* p = find()) return *p;
-  std::string message = std::string("unknown ") + to_string(kind) + " plugin \"" + name +
-                        "\"; found: " + list_of(plugins_, kind) + " (searched:";
+  const std::vector<std::string> names = names_of(plugins_, kind);
+  const std::string hint = did_you_mean(name, names);
+  std::string message = std::string("unknown ") + to_string(kind) + " plugin \"" + name + "\"" +
+                        (hint.empty() ? "; " : hint + " ") + found_text(names, kind) + " (searched:";
   for (const auto& dir : search_path_) message += " " + dir.string();
   message += ")";
   for (const auto& r : refused_) message += "; refused " + r.path.string() + ": " + r.reason;

@@ -229,6 +229,15 @@ SceneObject scene_object(const json& value, std::size_t index, const Where& wher
   return object;
 }
 
+std::optional<ConfigKey> object_key(ShapeType shape, std::string_view path) {
+  if (path.starts_with("material.")) return find_key(kMaterialKeys, path.substr(9));
+  if (path.starts_with("rotation.")) return find_key(kRotationKeys, path.substr(9));
+  if (auto key = find_key(kObjectKeys, path)) return key;
+  for (const auto& s : kShapes)
+    if (s.type == shape) return find_key(s.keys, path);
+  return std::nullopt;
+}
+
 }  // namespace haptic::scene_files
 
 namespace haptic {

@@ -41,7 +41,7 @@ void apply_override(json& document, const std::string& assignment, const std::st
   const std::string path = eq == std::string::npos ? std::string() : trim(assignment.substr(0, eq));
   if (path.empty())
     throw SceneError(file + ": --set \"" + assignment +
-                     "\": expected PATH=VALUE, e.g. device.damping=1.0 or stabilizer.kv=\"0.8 N/mm\"");
+                     "\": expected PATH=VALUE, e.g. stabilizer.plugin=sfa or stabilizer.kv=\"0.8 N/mm\"");
   const std::string text = assignment.substr(eq + 1);
   json value;
   try {

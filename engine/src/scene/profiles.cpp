@@ -64,7 +64,14 @@ std::optional<fs::path> locate_profile(const std::string& name, const fs::path& 
   std::vector<std::string> places;
   for (const auto& c : candidates) places.push_back(c.string());
   const bool by_name = name.find('/') == std::string::npos && !name.ends_with(".json");
-  message = "cannot find device profile \"" + name + "\" (looked for: " + join(places) +
+  // The profiles that are there, for "did you mean": every NAME.json in the folders looked in.
+  std::vector<std::string> known;
+  if (by_name)
+    for (const auto& c : candidates)
+      for (const auto& entry : fs::directory_iterator(c.parent_path(), ec))
+        if (entry.path().extension() == ".json") known.push_back(entry.path().stem().string());
+  message = "cannot find device profile \"" + name + "\"" + schema::did_you_mean(name, known) +
+            " (looked for: " + join(places) +
             (by_name ? "; $HAPTIC_DEVICE_PATH adds folders" : "") + ")";
   return std::nullopt;
 }

@@ -120,12 +120,18 @@ std::vector<SceneDevice> scene_devices(const json& list, const Scene& scene, con
 
 }  // namespace
 
+std::optional<ConfigKey> scene_files::top_level_key(std::string_view path) { return find_key(kSceneKeys, path); }
+std::optional<ConfigKey> scene_files::device_entry_key(std::string_view path) {
+  return find_key(kDeviceEntryKeys, path);
+}
+
 Scene parse_scene(json document, const fs::path& file, std::span<const std::string> overrides) {
   const std::string name = file.string();
   const Where top{name, ""};
   if (!document.is_object()) throw SceneError(name + ": expected a JSON object (a scene), found " + found(document));
   Scene scene;
   scene.file = fs::absolute(file).lexically_normal();
+  scene.source = name;
   const fs::path dir = scene.directory();
 
   // A changed profile must be known before the merge; every other override

@@ -213,4 +213,21 @@ Config validate_config(const nlohmann::json& section, const ConfigKey* keys, std
   return Config(std::move(out), where);
 }
 
+std::optional<ConfigKey> find_key(std::span<const ConfigKey> keys, std::string_view path) {
+  const std::size_t dot = path.find('.');
+  const std::string_view name = path.substr(0, dot);
+  const std::string_view index = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
+  const bool element = !index.empty() && index.find_first_not_of("0123456789") == std::string_view::npos;
+  if (dot != std::string_view::npos && !element) return std::nullopt;
+  for (const ConfigKey& key : keys) {
+    if (name != key.name) continue;
+    if (!element) return key;
+    if (key.type != ConfigType::vector3) return std::nullopt;
+    ConfigKey one = key;
+    one.type = ConfigType::quantity;
+    return one;
+  }
+  return std::nullopt;
+}
+
 }  // namespace haptic

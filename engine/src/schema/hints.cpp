@@ -41,7 +41,13 @@ bool is_documentation_key(std::string_view key) {
          key.starts_with("_");
 }
 
+}  // namespace haptic::schema
+
+namespace haptic {
+
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
+  using schema::folded;
+  using schema::distance;
   const std::string n = folded(name);
   const std::string* best = nullptr;
   std::size_t best_distance = 3;
@@ -56,6 +62,10 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   }
   return best ? "; did you mean \"" + *best + "\"?" : "";
 }
+
+}  // namespace haptic
+
+namespace haptic::schema {
 
 std::string join(const std::vector<std::string>& items, const char* separator) {
   std::string out;

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "haptic/did_you_mean.hpp"
+
 namespace haptic::schema {
 
 // "FILE: a.b.c": where a value is. `path` is the JSON path, "" for the
@@ -26,9 +28,8 @@ struct Where {
 // "comment", "notes", "source", "sources", and every "_..." key); never read.
 bool is_documentation_key(std::string_view key);
 
-// "; did you mean \"x\"?" for the closest of `known` within two edits (case
-// and '-'/'_' differences count as none), else "".
-std::string did_you_mean(std::string_view name, const std::vector<std::string>& known);
+// "; did you mean \"x\"?" (haptic/did_you_mean.hpp, public for plugins and clients).
+using haptic::did_you_mean;
 
 std::string join(const std::vector<std::string>& items, const char* separator = ", ");
 // A found value for "..., found X": strings quoted, containers by type and a

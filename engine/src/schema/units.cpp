@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "haptic/errors.hpp"
 #include "hints.hpp"
@@ -196,6 +197,64 @@ double to_si(const nlohmann::json& value, std::string_view unit, const std::stri
     throw UnitError(where + ": expected " + with_article(describe_dimension(expected)) +
                     ", found \"" + text + "\" (not a number)");
   return q.quantity.si;
+}
+
+DisplayUnit display_unit(std::string_view si_unit) {
+  struct Shown { Dimension dim; const char* symbol; double per_si; };
+  // A person's scale for the quantities of a haptic scene (the tables print the same).
+  static constexpr std::array shown{
+      Shown{{1, 0, -2}, "N/mm", 1e-3}, Shown{{0, 1, 0}, "mm", 1e3}, Shown{{0, 1, -1}, "mm/s", 1e3},
+      Shown{{1, 2, -2}, "mJ", 1e3},     Shown{{0, 0, 0}, "", 1.0},
+  };
+  const Dimension d = parse_dimension(si_unit);
+  for (const auto& s : shown)
+    if (s.dim == d) return {s.symbol, s.per_si};
+  return {std::string(trim(si_unit)), 1.0};
+}
+
+std::string readable_quantity(double si, std::string_view si_unit) {
+  const DisplayUnit u = display_unit(si_unit);
+  std::ostringstream out;
+  const double v = si * u.per_si;
+  if (std::isinf(v)) out << (v < 0 ? "-inf" : "inf");
+  else out << v;
+  if (!u.symbol.empty()) out << ' ' << u.symbol;
+  return out.str();
+}
+
+bool needs_unit(const nlohmann::json& value, std::string_view si_unit) {
+  if (parse_dimension(si_unit) == Dimension{}) return false;
+  double v = 0.0;
+  if (value.is_number()) {
+    v = value.get<double>();
+  } else if (value.is_string()) {
+    try {
+      const SplitQuantity q = split_quantity(value.get<std::string>());
+      if (q.has_unit) return false;
+      v = q.quantity.si;
+    } catch (const UnitError&) {
+      return false;  // not a number at all: the key's own check says what is wrong
+    }
+  } else {
+    return false;
+  }
+  return v != 0.0;
+}
+
+std::string needs_unit_message(const std::string& where, const std::string& number, std::string_view si_unit,
+                               const std::string& example_prefix) {
+  const std::string kind = describe_dimension(parse_dimension(si_unit));
+  const std::string noun = kind.substr(0, kind.find(" ("));
+  return where + ": " + with_article(noun) + " needs its unit on the command line (bare, " + number +
+         " would be " + number + " " + std::string(trim(si_unit)) + "), e.g. " + example_prefix + "\"" + number +
+         " " + display_unit(si_unit).symbol + "\"";
+}
+
+double command_line_quantity(const std::string& text, std::string_view si_unit, const std::string& where,
+                             const std::string& example_prefix) {
+  if (needs_unit(nlohmann::json(text), si_unit))
+    throw UnitError(needs_unit_message(where, std::string(trim(text)), si_unit, example_prefix));
+  return to_si(nlohmann::json(text), si_unit, where);
 }
 
 }  // namespace haptic

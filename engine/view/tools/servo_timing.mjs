@@ -52,7 +52,7 @@ async function waitForServer() {
 // One run; `client` is null, 'reader' or 'page'. Returns the run's JSON figures.
 async function runCase(client) {
   const out = path.join(os.tmpdir(), `servo_timing_${process.pid}.json`);
-  const argv = ['run', scene, '--duration', String(seconds), '--json', out];
+  const argv = ['run', scene, '--duration', `${seconds} s`, '--json', out];
   if (client !== 'none') argv.push('--view', `127.0.0.1:${port}`);
   // The browser starts before the run: its start-up is not a page's cost.
   const browsing = client === 'reader' || client === 'page';

@@ -73,6 +73,29 @@ void HandScript::begin_segment() noexcept {
   }
 }
 
+std::vector<double> HandScript::planned_durations(const Eigen::Vector3d& start_m) const {
+  // begin_segment()'s durations, from a copy that walks the script without a wall.
+  HandScript walk(*this);
+  walk.reset(start_m);
+  std::vector<double> out;
+  bool start_known = true;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& s : segments_) {
+    using K = ScriptSegment::Kind;
+    const bool contact_decides = s.kind == K::press_force || s.kind == K::force_cycles;
+    const bool needs_start = s.kind == K::move && s.absolute;
+    out.push_back(contact_decides || (needs_start && !start_known) ? nan : walk.duration_);
+    if (contact_decides) start_known = false;
+    // The next segment starts where this one ends (a press to a force: at most max_depth along it).
+    Eigen::Vector3d end, v;
+    walk.local(std::isfinite(walk.duration_) ? walk.duration_ : 0.0, end, v);
+    walk.start_ = end;
+    ++walk.index_;
+    walk.begin_segment();
+  }
+  return out;
+}
+
 void HandScript::local(double tau, Eigen::Vector3d& x, Eigen::Vector3d& v) const noexcept {
   x = start_;
   v.setZero();

@@ -7,6 +7,7 @@
 // both end early where the reference reaches their max_depth.
 // After the last segment the reference holds still.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,6 +30,7 @@ struct ScriptSegment {
   double low_force_N = 0.0;     // force_cycles: the force that turns an ease-off
   long long count = 0;          // force_cycles: press/ease-off cycles
   std::size_t path_begin = 0, path_end = 0;  // drag: points in HandScript's path list
+  std::string summary;          // what it does, for people ("press to 1 N at 10 mm/s")
 };
 
 class HandScript {
@@ -48,6 +50,10 @@ class HandScript {
   std::size_t segment() const noexcept { return index_; }
   bool finished() const noexcept { return index_ >= segments_.size(); }
   const std::vector<ScriptSegment>& segments() const noexcept { return segments_; }
+  // How long each segment lasts from a reference that starts at `start_m`,
+  // as far as is known before a run: NaN where contact decides (a press to a
+  // force, force cycles) and for a move to a point after such a segment.
+  std::vector<double> planned_durations(const Eigen::Vector3d& start_m) const;
 
  private:
   void begin_segment() noexcept;  // prepares segments_[index_] starting at start_, t0_

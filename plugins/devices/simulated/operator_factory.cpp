@@ -1,12 +1,19 @@
 #include "operator_factory.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+#include <optional>
 #include <array>
 #include <span>
+#include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "constant_push.hpp"
 #include "hand_operator.hpp"
 #include "haptic/config.hpp"
+#include "haptic/did_you_mean.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 #include "prescribed_motion.hpp"
@@ -20,6 +27,7 @@ using haptic::ConfigType;
 using haptic::SceneError;
 
 constexpr double kInf = 1e300;
+constexpr double kDefaultReleaseDistance_m = 0.010;
 
 // The keys of each operator type and script segment ("type" is checked first).
 constexpr std::array kConstantPushKeys{
@@ -122,6 +130,27 @@ std::string type_of(const nlohmann::json& section, const std::string& where, con
   return it->get<std::string>();
 }
 
+// "a, b, c" -> {"a", "b", "c"}: the names a "did you mean" chooses from.
+std::vector<std::string> names_in(std::string_view list) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0; at <= list.size();) {
+    const std::size_t comma = std::min(list.find(", ", at), list.size());
+    out.emplace_back(list.substr(at, comma - at));
+    at = comma + 2;
+  }
+  return out;
+}
+
+// A person's reading of a segment's numbers (its plan in `haptic validate`).
+std::string shown(double si, const char* unit) { return haptic::readable_quantity(si, unit); }
+std::string shown(const Eigen::Vector3d& v, const char* unit) {
+  const haptic::DisplayUnit u = haptic::display_unit(unit);
+  std::ostringstream out;
+  out << '[' << v.x() * u.per_si << ", " << v.y() * u.per_si << ", " << v.z() * u.per_si << ']';
+  if (!u.symbol.empty()) out << ' ' << u.symbol;
+  return out.str();
+}
+
 Eigen::Vector3d unit(const Config& c, const std::string& key, const std::string& where) {
   const Eigen::Vector3d d = c.vector(key);
   const double n = d.norm();
@@ -140,19 +169,27 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
     s.kind = K::move;
     s.speed_m_per_s = c.number("speed");
     const int given = int(c.has("to")) + int(c.has("by")) + int(c.has("distance"));
-    if (given != 1)
+    // A release without a target goes 10 mm back along its direction (docs/operators.md).
+    const bool default_release = type == "release" && given == 0;
+    if (given != 1 && !default_release)
       throw SceneError(where + ": give exactly one of to, by, distance (found " + std::to_string(given) +
                        ")");
+    const std::string speed = " at " + shown(s.speed_m_per_s, "m/s");
     if (c.has("to")) {
       s.absolute = true;
       s.target = c.vector("to");
+      s.summary = type + " to " + shown(s.target, "m") + speed;
     } else if (c.has("by")) {
       s.offset = c.vector("by");
+      s.summary = type + " by " + shown(s.offset, "m") + speed;
     } else {
       Eigen::Vector3d dir(0.0, type == "release" ? 1.0 : -1.0, 0.0);
       if (c.has("direction")) dir = unit(c, "direction", where);
       s.direction = dir;
-      s.offset = dir * c.number("distance");
+      const double distance = default_release ? kDefaultReleaseDistance_m : c.number("distance");
+      s.offset = dir * distance;
+      s.summary = type + " " + shown(distance, "m") + " along " + shown(dir, "1") + speed +
+                  (default_release ? " (the default distance)" : "");
     }
   } else if (type == "press") {
     const Config c = check(j, kPressKeys, where, "a press segment");
@@ -160,18 +197,23 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
     s.speed_m_per_s = c.number("speed");
     if (c.has("depth") == c.has("force"))
       throw SceneError(where + ": give exactly one of depth, force");
+    const std::string how = " along " + shown(s.direction, "1") + " at " + shown(s.speed_m_per_s, "m/s");
     if (c.has("depth")) {
       s.kind = K::press_depth;
       s.depth_m = c.number("depth");
+      s.summary = "press " + shown(s.depth_m, "m") + how;
     } else {
       s.kind = K::press_force;
       s.force_N = c.number("force");
       s.depth_m = c.number("max_depth");
+      s.summary = "press to " + shown(s.force_N, "N") + how + ", ends when felt (at most " +
+                  shown(s.depth_m, "m") + ", " + shown(s.depth_m / s.speed_m_per_s, "s") + ")";
     }
   } else if (type == "hold") {
     const Config c = check(j, kHoldKeys, where, "a hold segment");
     s.kind = K::hold;
     s.duration_s = c.number("duration");
+    s.summary = "hold still";
   } else if (type == "cycles") {
     const Config c = check(j, kCyclesKeys, where, "a cycles segment");
     s.kind = K::cycles;
@@ -182,6 +224,8 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
     s.duration_s = c.has("duration") ? c.number("duration")
                                      : static_cast<double>(c.has("count") ? c.integer("count") : 1) /
                                            s.frequency_Hz;
+    s.summary = "cycles of " + shown(s.amplitude_m, "m") + " at " + shown(s.frequency_Hz, "Hz") + " along " +
+                shown(s.direction, "1") + " (" + shown(s.duration_s * s.frequency_Hz, "1") + " cycles)";
   } else if (type == "force_cycles") {
     const Config c = check(j, kForceCyclesKeys, where, "a force_cycles segment");
     s.kind = K::force_cycles;
@@ -194,12 +238,15 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
     s.speed_m_per_s = c.number("speed");
     s.count = c.integer("count");
     s.depth_m = c.number("max_depth");
+    s.summary = std::to_string(s.count) + " force cycles between " + shown(s.low_force_N, "N") + " and " +
+                shown(s.force_N, "N") + " at " + shown(s.speed_m_per_s, "m/s") + ", ends when felt";
   } else if (type == "tap") {
     const Config c = check(j, kTapKeys, where, "a tap segment");
     s.kind = K::tap;
     s.direction = unit(c, "direction", where);
     s.depth_m = c.number("depth");
     s.duration_s = c.number("duration");
+    s.summary = "tap " + shown(s.depth_m, "m") + " along " + shown(s.direction, "1");
   } else if (type == "drag") {
     const Config c = check(j, kDragKeys, where, "a drag segment");
     s.kind = K::drag;
@@ -224,8 +271,14 @@ ScriptSegment parse_segment(const nlohmann::json& j, const std::string& where,
       path.push_back(v);
     }
     s.path_end = path.size();
+    double length = 0.0;
+    for (std::size_t i = s.path_begin; i < s.path_end; ++i)
+      length += (path[i] - (i > s.path_begin ? path[i - 1] : Eigen::Vector3d::Zero())).norm();
+    s.summary = "drag through " + std::to_string(s.path_end - s.path_begin) + " point(s), " + shown(length, "m") +
+                " at " + shown(s.speed_m_per_s, "m/s");
   } else {
-    throw SceneError(where + ".type: unknown segment type \"" + type + "\" (known: " + kTypes + ")");
+    throw SceneError(where + ".type: unknown segment type \"" + type + "\"" + haptic::did_you_mean(type, names_in(kTypes)) +
+                     " (known: " + kTypes + ")");
   }
   return s;
 }
@@ -278,22 +331,56 @@ std::unique_ptr<OperatorModel> make_operator(const nlohmann::json* spec, const s
                                               c.number("phase"));
   }
   if (type == "hand") return make_hand(*spec, where, handle_start_m, seed);
-  throw SceneError(where + ".type: unknown operator type \"" + type + "\" (known: " + kTypes + ")");
+  throw SceneError(where + ".type: unknown operator type \"" + type + "\"" + haptic::did_you_mean(type, names_in(kTypes)) +
+                   " (known: " + kTypes + ")");
 }
 
-std::vector<OperatorSegment> describe_script(const nlohmann::json& spec) {
+std::vector<OperatorSegment> describe_script(const nlohmann::json& spec, const OperatorModel* op) {
   std::vector<OperatorSegment> out;
   if (!spec.is_object() || !spec.contains("script") || !spec["script"].is_array()) return out;
   const auto& script = spec["script"];
+  const auto* hand = dynamic_cast<const HandOperator*>(op);
+  const std::vector<double> durations =
+      hand ? hand->script().planned_durations(hand->params().start_m) : std::vector<double>();
   for (std::size_t k = 0; k < script.size(); ++k) {
     OperatorSegment s;
     s.type = script[k].value("type", "");
     s.holds_contact = s.type == "press" || s.type == "hold" || s.type == "cycles" || s.type == "drag";
     if (s.type == "hold" && k > 0 && script[k - 1].value("type", "") == "press") s.continues = static_cast<int>(k) - 1;
+    if (hand && k < durations.size()) {
+      s.summary = hand->script().segments()[k].summary;
+      s.duration_s = durations[k];
+    }
     out.push_back(std::move(s));
   }
-  out.push_back({"end", true, -1});
+  out.push_back({"end", true, -1, "the reference holds still", std::numeric_limits<double>::infinity()});
   return out;
+}
+
+std::optional<ConfigKey> operator_key(const nlohmann::json& spec, std::string_view path) {
+  if (!spec.is_object() || !spec.contains("type") || !spec["type"].is_string()) return std::nullopt;
+  const std::string type = spec["type"].get<std::string>();
+  if (type == "constant_push") return haptic::find_key(kConstantPushKeys, path);
+  if (type == "prescribed_motion") return haptic::find_key(kPrescribedKeys, path);
+  if (type != "hand") return std::nullopt;
+  if (!path.starts_with("script.")) return haptic::find_key(kHandKeys, path);
+  // "script.N.key": the keys of segment N's type.
+  const std::string_view rest = path.substr(7);
+  const std::size_t dot = rest.find('.');
+  if (dot == std::string_view::npos) return std::nullopt;
+  const std::size_t index = std::strtoul(std::string(rest.substr(0, dot)).c_str(), nullptr, 10);
+  const auto& script = spec.value("script", nlohmann::json::array());
+  if (!script.is_array() || index >= script.size() || !script[index].is_object()) return std::nullopt;
+  const std::string segment = script[index].value("type", "");
+  const std::string_view key = rest.substr(dot + 1);
+  if (segment == "approach" || segment == "release" || segment == "move") return haptic::find_key(kMoveKeys, key);
+  if (segment == "press") return haptic::find_key(kPressKeys, key);
+  if (segment == "hold") return haptic::find_key(kHoldKeys, key);
+  if (segment == "cycles") return haptic::find_key(kCyclesKeys, key);
+  if (segment == "force_cycles") return haptic::find_key(kForceCyclesKeys, key);
+  if (segment == "tap") return haptic::find_key(kTapKeys, key);
+  if (segment == "drag") return haptic::find_key(kDragKeys, key);
+  return std::nullopt;
 }
 
 }  // namespace haptic::plugins::simulated

@@ -59,10 +59,14 @@ void SimulatedDevice::set_operator(const nlohmann::json& section, const std::str
   auto op = make_operator(&d.section, where, params_.initial_position_m, seed_);
   if (d.section.is_object()) {
     d.type = d.section.value("type", "");
-    d.segments = describe_script(d.section);
+    d.segments = describe_script(d.section, op.get());
   }
   install_operator(std::move(op));
   description_ = std::move(d);
+}
+
+std::optional<ConfigKey> SimulatedDevice::operator_key(std::string_view path) const {
+  return simulated::operator_key(description_.section, path);
 }
 
 bool SimulatedDevice::energy(EnergyBalance& out) const noexcept {

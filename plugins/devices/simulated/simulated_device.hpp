@@ -75,6 +75,8 @@ class SimulatedDevice final : public Device, public Simulation {
                     const PopulationRequest& request = {}) override;
   const OperatorDescription& operator_description() const override { return description_; }
   int operator_segment() const noexcept override { return op_ ? op_->segment() : -1; }
+  std::optional<ConfigKey> operator_key(std::string_view path) const override;
+  Eigen::Vector3d initial_position() const override { return params_.initial_position_m; }
 
   const std::vector<std::string>& signal_names() const override { return names_; }
   void read_signals(std::span<double> out) const noexcept override;

@@ -29,11 +29,14 @@ double require_damping(const PluginContext& ctx, const char* key);
 // N/m. SceneError naming `key` when b_m is unknown.
 double critical_stiffness(const PluginContext& ctx, const char* key);
 
-// The configured value of a quantity key, or `fallback()` when it is "auto".
+// The configured value of a quantity key, or `fallback()` when it is "auto"
+// (reported to ctx.derived, so that `haptic validate` shows what runs).
 template <class F>
 double number_or_auto(const PluginContext& ctx, const char* key, F&& fallback) {
   if (ctx.config != nullptr && ctx.config->has(key)) return ctx.config->number(key);
-  return fallback();
+  const double value = fallback();
+  if (ctx.derived != nullptr) (*ctx.derived)[key] = value;
+  return value;
 }
 
 }  // namespace haptic::plugins::stabilizers

@@ -94,7 +94,7 @@ TEST_CASE("an unknown plugin name lists the plugins that were found", "[registry
   CHECK_THAT(message, Catch::StartsWith("unknown stabilizer plugin \"sfaa\"; found: test_spring (searched:"));
   CHECK_THAT(message, Catch::Contains((kBad / "good").string()));
   CHECK_THAT(error_of([&] { r.get(PluginKind::device, "phantom2"); }),
-             Catch::StartsWith("unknown device plugin \"phantom2\"; found: none (searched:"));
+             Catch::StartsWith("unknown device plugin \"phantom2\"; found no device plugins (searched:"));
 }
 
 TEST_CASE("a plugin is configured from a scene section with units", "[registry]") {

@@ -120,7 +120,7 @@ const BadScene kBadScenes[] = {
     {"override with a bad index", "{}", {"objects.first.shape=box"},
      "{F}: --set objects.first.shape: objects is an array; expected an element index, found \"first\""},
     {"override without '='", "{}", {"device.damping"},
-     "{F}: --set \"device.damping\": expected PATH=VALUE, e.g. device.damping=1.0 or "
+     "{F}: --set \"device.damping\": expected PATH=VALUE, e.g. stabilizer.plugin=sfa or "
      "stabilizer.kv=\"0.8 N/mm\""},
     {"override adds an unknown key", "{}", {"objects.0.colour=red"},
      "{F}: objects.0.colour: unknown key for a plane object (known keys: name, shape, position, "
@@ -409,7 +409,7 @@ TEST_CASE("apply_override edits a document in place", "[scene][override]") {
   CHECK(scene_error([&] { haptic::apply_override(document, "a..b=1", "f.json"); }) ==
         "f.json: --set a..b: empty component in the path");
   CHECK(scene_error([&] { haptic::apply_override(document, "=1", "f.json"); }) ==
-        "f.json: --set \"=1\": expected PATH=VALUE, e.g. device.damping=1.0 or stabilizer.kv=\"0.8 N/mm\"");
+        "f.json: --set \"=1\": expected PATH=VALUE, e.g. stabilizer.plugin=sfa or stabilizer.kv=\"0.8 N/mm\"");
 }
 
 TEST_CASE("the shipped flat-wall scene parses", "[scene]") {

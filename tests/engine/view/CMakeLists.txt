@@ -14,7 +14,7 @@ view_cli_message(fast "run scenes/flat_wall.json --fast --view 0" "--view runs i
 view_cli_message(port "run scenes/flat_wall.json --view 70000" "--view \"70000\": expected [HOST:]PORT with a port from 0 to 65535")
 view_cli_message(host "run scenes/flat_wall.json --view nohost:8080" "view: \"nohost\" is not an IP address")
 view_cli_message(devices "run scenes/two_hands.json --view 0" "--view shows one device")
-view_cli_message(record "run scenes/flat_wall.json --view 0 --duration 5 --record out.csv" "--record with --view: a viewed simulated scene repeats")
+view_cli_message(record "run scenes/flat_wall.json --view 0 --duration 5s --record out.csv" "--record with --view: a viewed simulated scene repeats")
 view_cli_message(log "view no_such_log.csv" "no_such_log.csv: cannot read the log")
 view_cli_message(not_a_log "view scenes/flat_wall.json" "flat_wall.json: line 1: no column \"time_s\"")
 

@@ -45,7 +45,8 @@ TEST_CASE("the matrix is scene x stiffness x stabilizer x seed, sliced round rob
   REQUIRE(k.size() == 3);
   CHECK(k[1] == Approx(3500.0));
   CHECK(std::isnan(parse_stiffness_list("scene")[0]));
-  CHECK(parse_stiffness_list("1000,2000")[1] == 2000.0);  // bare numbers are SI (N/m)
+  CHECK(parse_stiffness_list("1000,2000 N/m")[1] == 2000.0);
+  CHECK_THROWS_AS(parse_stiffness_list("1000,2000"), haptic::Error);  // bare, they would silently be N/m
   CHECK_THROWS_AS(parse_stiffness_list("1,2 mm"), haptic::Error);
 }
 

@@ -46,8 +46,14 @@ Shard parse_shard(const std::string& text);
 std::vector<RunSpec> slice(const std::vector<RunSpec>& runs, const Shard& shard);
 
 // "1,3,5 N/mm" (a unit on the last item applies to the items without one),
-// "1 N/mm,5000 N/m", or "scene" (keep the scene's stiffness). Throws Error.
+// "1 N/mm,5000 N/m", or "scene" (keep the scene's stiffness). A list with a
+// bare number other than 0 and no unit ("1,5") is refused: it would be N/m.
+// Throws Error.
 std::vector<double> parse_stiffness_list(const std::string& text);
+// The same for any quantity of `si_unit` ("0,0.2,0.4 N*s/m"); `option`
+// names the list in messages; "scene" is NaN when `scene_allowed`.
+std::vector<double> parse_quantity_list(const std::string& text, const char* si_unit, const std::string& option,
+                                        bool scene_allowed = false);
 // The same from a JSON array of quantities ("5 N/mm", SI numbers, "scene").
 std::vector<double> stiffness_list_from_json(const nlohmann::json& list, const std::string& where);
 

@@ -16,11 +16,16 @@ namespace haptic::bench {
 struct MapAxis {
   std::string path;            // a dotted scene path, as for --set
   std::vector<double> values;  // SI
+  std::string unit;            // the unit the values were written in ("N/mm"), for the axis; "" when bare
 };
 
-// "PATH=LO:HI[:N]" (LO, HI quantities, "0.1" or "2 N*s/m"; N points, default
-// 8; log spacing when LO > 0 and HI / LO >= 10, linear otherwise). Throws Error.
+// "PATH=LO:HI[:N]" (LO, HI quantities, "0.5 N/mm:20 N/mm"; a unit written
+// once, after HI or at the very end, applies to both: "0.5:20 N/mm:8",
+// "0.5:20:8 N/mm"; N points, default 8; log spacing when LO > 0 and
+// HI / LO >= 10, linear otherwise). Throws Error.
 MapAxis parse_map_axis(const std::string& text, const std::string& option);
+// SI per unit of the axis's written unit (1 when it was bare): value / scale is what the user wrote.
+double axis_scale(const MapAxis& axis);
 
 struct MapOptions {
   std::vector<std::string> stabilizers;
@@ -37,7 +42,9 @@ struct MapOptions {
 nlohmann::json stability_map(const std::filesystem::path& scene, const MapAxis& x, const MapAxis& y,
                              PluginRegistry& registry, const MapOptions& options);
 
-// One heat map per stabilizer, coloured by the instability kind, PNG and SVG.
-std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const std::filesystem::path& dir);
+// One heat map per stabilizer, coloured by the instability kind, its axes in
+// the units they were written in, in each of `formats` ("png", "svg").
+std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const std::filesystem::path& dir,
+                                             const std::vector<std::string>& formats);
 
 }  // namespace haptic::bench

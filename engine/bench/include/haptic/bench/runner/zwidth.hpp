@@ -49,8 +49,11 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& scene, PluginRegistr
 
 nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& options);
 std::string zwidth_table(const std::vector<ZWidthCell>& cells);
-// K_max against B per device (one line per stabilizer), PNG and SVG.
-std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells,
-                                                const std::filesystem::path& dir);
+// Per device: with one B, a bar per stabilizer (K_max with its bracket, a
+// censored search drawn as a bound: ">= K_max" at the search top, "< K_min"
+// at its bottom) and the stiffness the hands felt beside it; with several B,
+// K_max against B, a line per stabilizer. In each of `formats` ("png", "svg").
+std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& cells, const std::filesystem::path& dir,
+                                                const ZWidthOptions& options, const std::vector<std::string>& formats);
 
 }  // namespace haptic::bench
