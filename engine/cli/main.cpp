@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/override_keys.hpp"
 #include "haptic/units.hpp"

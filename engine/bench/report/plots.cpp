@@ -14,7 +14,7 @@
 #include "haptic/bench/report/decimate.hpp"
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/verdicts/stability.hpp"
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::bench {

@@ -4,7 +4,7 @@
 
 #include "haptic/bench/report/table.hpp"
 #include "haptic/bench/runner/bench_runner.hpp"
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic::bench {

@@ -9,7 +9,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "haptic/device_profile.hpp"
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 #include "haptic/errors.hpp"
 
 namespace haptic {

@@ -46,14 +46,12 @@ bool is_documentation_key(std::string_view key) {
 namespace haptic {
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
-  using schema::folded;
-  using schema::distance;
-  const std::string n = folded(name);
+  const std::string n = schema::folded(name);
   const std::string* best = nullptr;
   std::size_t best_distance = 3;
   for (const auto& k : known) {
     // A short name is too close to everything: at most one edit below 4 letters.
-    const std::size_t d = distance(n, folded(k));
+    const std::size_t d = schema::distance(n, schema::folded(k));
     const std::size_t allowed = n.size() < 4 ? 1 : 2;
     if (d <= allowed && d < best_distance && name != k) {
       best = &k;

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 
 namespace haptic::schema {
 
@@ -28,8 +28,7 @@ struct Where {
 // "comment", "notes", "source", "sources", and every "_..." key); never read.
 bool is_documentation_key(std::string_view key);
 
-// "; did you mean \"x\"?" (haptic/did_you_mean.hpp, public for plugins and clients).
-using haptic::did_you_mean;
+using haptic::did_you_mean;  // haptic/hints.hpp
 
 std::string join(const std::vector<std::string>& items, const char* separator = ", ");
 // A found value for "..., found X": strings quoted, containers by type and a

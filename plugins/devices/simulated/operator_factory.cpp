@@ -13,7 +13,7 @@
 #include "constant_push.hpp"
 #include "hand_operator.hpp"
 #include "haptic/config.hpp"
-#include "haptic/did_you_mean.hpp"
+#include "haptic/hints.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 #include "prescribed_motion.hpp"
