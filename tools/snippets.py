@@ -11,12 +11,12 @@ Each is one of:
   and `build/bin/haptic` run the binary under test briefly (a short
   duration, a small population: `--brief` below), so that a bench or a
   search checks that the command works without its minutes of runs;
-- a scene (an object with "device" or "devices"): validated; when its first
+- a scene (an object with "device" or "devices" and "objects"): validated; when its first
   line is a comment naming a file of the repository (`// scenes/x.json`),
   it must also equal that file;
 - a device profile (its first line names `devices/NAME.json`): written to
   the scratch devices/ folder, then validated under scenes/flat_wall.json;
-- a fragment (`"stabilizer": {...}`, `"operator": {...}`, ...): put into
+- a fragment (`"stabilizer": {...}`, `"operator": {...}`, `"device": {...}`, ...): put into
   scenes/flat_wall.json in place of those keys, then validated.
 
 A marker on the line before a block says what else to do with it:
@@ -242,7 +242,7 @@ def check_json(s, work):
         profile.write_text(json.dumps(value))
         base["device"] = {"plugin": "simulated", "profile": profile.stem, "initial_position": ["0 mm", "5 mm", "0 mm"]}
         scene = base
-    elif "device" in value or "devices" in value:
+    elif ("device" in value or "devices" in value) and ("objects" in value or named):
         scene = value
         if named:
             path = ROOT / named.group(1)

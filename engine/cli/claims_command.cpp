@@ -9,6 +9,7 @@
 #include "haptic/bench/runner/claim_search.hpp"
 #include "haptic/bench/verdicts/claim_definitions.hpp"
 #include "haptic/errors.hpp"
+#include "haptic/override_keys.hpp"
 
 namespace haptic::cli {
 namespace {
@@ -42,6 +43,9 @@ void setup(CLI::App& app) {
       ->type_name("DIR");
   search->add_flag("--no-progress", o->no_progress, "No progress bar");
   search->callback([o] {
+    prepare_output_file(o->json, "--json");
+    prepare_output_dir(o->maps, "--maps");
+    prepare_output_dir(o->favourable, "--favourable");
     SceneOptions so;
     so.plugin_paths = o->plugin_paths;
     PluginRegistry& reg = registry(so);
@@ -54,6 +58,7 @@ void setup(CLI::App& app) {
     for (const auto& file : o->scenes) {
       const bench::BenchScene b = bench::load_bench_scene(file, o->overrides);
       for (const auto& dir : b.scene.plugin_paths) reg.add_search_dir(dir);
+      check_override_units(b.scene, o->overrides, reg);
       const bench::SearchSpace space = bench::search_space(b);
       const auto regions = bench::search_claims(b, file, reg, options);
       std::printf("%s: %zu claims over %zu hands\n", b.scene.name.c_str(), regions.size(), regions.empty() ? 0 : regions[0].points);

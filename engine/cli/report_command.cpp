@@ -34,10 +34,8 @@ void setup(CLI::App& app) {
   cmd->add_flag("--no-progress", o->no_progress, "No progress bar");
   cmd->callback([o] {
     if (o->out.empty() && o->markdown.empty()) throw Error("report: give --out DIR, --markdown FILE or both");
-    if (!o->markdown.empty() && o->markdown != "-") {
-      std::ofstream probe(o->markdown, std::ios::app);
-      if (!probe) throw Error("report: cannot write " + o->markdown);
-    }
+    if (o->markdown != "-") prepare_output_file(o->markdown, "--markdown");
+    prepare_output_dir(o->out, "--out");
     SceneOptions so;
     so.plugin_paths = o->plugin_paths;
     bench::PaperReportOptions options = o->report;

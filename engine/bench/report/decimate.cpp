@@ -28,7 +28,7 @@ std::pair<double, double> finite_range(std::span<const double> v) {
 
 std::vector<std::size_t> decimate_series(std::span<const double> x, std::span<const double> y, const PixelGrid& g) {
   std::vector<std::size_t> candidates;
-  std::size_t i = 0;
+  std::size_t i = 0, last_finite = 0;
   const std::size_t n = std::min(x.size(), y.size());
   while (i < n) {
     if (!std::isfinite(y[i])) {
@@ -41,6 +41,7 @@ std::vector<std::size_t> decimate_series(std::span<const double> x, std::span<co
     std::size_t lowest = i, highest = i;
     for (; i < n && cell(x[i], g.x0, g.x1, g.columns) == column; ++i) {
       if (!std::isfinite(y[i])) continue;
+      last_finite = i;
       if (y[i] < y[lowest]) lowest = i;
       if (y[i] > y[highest]) highest = i;
     }
@@ -48,6 +49,8 @@ std::vector<std::size_t> decimate_series(std::span<const double> x, std::span<co
     for (const std::size_t p : picked)
       if (candidates.empty() || candidates.back() != p) candidates.push_back(p);
   }
+  // The series ends where its last finite sample is, not at its last column's extreme.
+  if (!candidates.empty() && last_finite != candidates.back()) candidates.push_back(last_finite);
   // Drop a point on the pixel of the one kept before it, and the inside of a flat run: the line drawn
   // through what is left covers the same pixels.
   std::vector<std::size_t> out;

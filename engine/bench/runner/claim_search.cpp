@@ -93,17 +93,21 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
 }
 
+// A parameter's unit as a person reads it (mm/s, mm; others as written) and the
+// factor from SI to it.
+std::pair<std::string, double> display_unit(const SearchParameter& p) {
+  if (p.unit == "m/s") return {"mm/s", 1e3};
+  if (p.unit == "m") return {"mm", 1e3};
+  return {p.unit, 1.0};
+}
+
 std::string shown(double v, const SearchParameter& p) {
   char b[64];
   if (p.integer) {
     std::snprintf(b, sizeof b, "%lld", static_cast<long long>(std::llround(v)));
     return b;
   }
-  // In the unit a person reads: mm/s, mm, N/mm, ...
-  std::string unit = p.unit;
-  double scale = 1.0;
-  if (unit == "m/s") unit = "mm/s", scale = 1e3;
-  else if (unit == "m") unit = "mm", scale = 1e3;
+  const auto [unit, scale] = display_unit(p);
   std::snprintf(b, sizeof b, "%.3g%s%s", v * scale, unit.empty() ? "" : " ", unit.c_str());
   return b;
 }
@@ -367,22 +371,23 @@ std::vector<std::filesystem::path> draw_region_maps(const std::vector<ClaimRegio
     if (r.strongest < 0 || r.second < 0) continue;
     const auto& px = space.parameters[static_cast<std::size_t>(r.strongest)];
     const auto& py = space.parameters[static_cast<std::size_t>(r.second)];
+    const auto ux = display_unit(px), uy = display_unit(py);
     const std::string stem = r.claim.scene + "_claim" + std::to_string(r.claim.row_index);
     const auto data = dir / (stem + ".dat");
     {
       std::ofstream d(data);
-      d << "# x y holds\n";
+      d << "# x y holds (in the axes' units)\n";
       for (std::size_t i = 0; i < r.points; ++i)
-        d << r.values[i][static_cast<std::size_t>(r.strongest)] << " " << r.values[i][static_cast<std::size_t>(r.second)]
-          << " " << (r.holds[i] ? 1 : 0) << "\n";
+        d << r.values[i][static_cast<std::size_t>(r.strongest)] * ux.second << " "
+          << r.values[i][static_cast<std::size_t>(r.second)] * uy.second << " " << (r.holds[i] ? 1 : 0) << "\n";
     }
     const auto png = dir / (stem + ".png");
     const auto script = dir / (stem + ".gp");
     std::ofstream g(script);
     g << "set terminal pngcairo size 640,480 noenhanced\nset output '" << png.string() << "'\n"
       << "set title '" << r.claim.label << ": holds at " << r.holding << " of " << r.points << " hands'\n"
-      << "set xlabel '" << px.name << (px.unit.empty() ? "" : " [" + px.unit + "]") << "'\n"
-      << "set ylabel '" << py.name << (py.unit.empty() ? "" : " [" + py.unit + "]") << "'\n"
+      << "set xlabel '" << px.name << (ux.first.empty() ? "" : " [" + ux.first + "]") << "'\n"
+      << "set ylabel '" << py.name << (uy.first.empty() ? "" : " [" + uy.first + "]") << "'\n"
       << (px.log ? "set logscale x\n" : "") << (py.log ? "set logscale y\n" : "") << "set key outside right\n"
       << "plot '" << data.string() << "' using 1:($3 > 0.5 ? $2 : 1/0) with points pt 7 ps 1.2 lc rgb '#1a9850' "
       << "title 'holds', '' using 1:($3 < 0.5 ? $2 : 1/0) with points pt 6 ps 1.2 lc rgb '#d73027' title 'does not'\n";

@@ -38,7 +38,7 @@ void check_label(const std::string& label, const nlohmann::json& settings, Plugi
     registry.get(PluginKind::stabilizer, plugin);
     return;
   } catch (const PluginError& e) {
-    if (plugin != label) throw Error(where + ": label \"" + label + "\": " + e.what());
+    if (plugin != label) throw PluginError(where + ": label \"" + label + "\": " + e.what());
   }
   std::vector<std::string> plugins, labels;
   for (const auto& p : registry.plugins())
@@ -52,7 +52,7 @@ void check_label(const std::string& label, const nlohmann::json& settings, Plugi
     for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
     return out.empty() ? std::string("none") : out;
   };
-  throw Error(where + ": unknown stabilizer \"" + label + "\"" + did_you_mean(label, names) +
+  throw PluginError(where + ": unknown stabilizer \"" + label + "\"" + did_you_mean(label, names) +
               " (plugins: " + list(plugins) + "; labels: " + list(labels) + ")");
 }
 

@@ -212,11 +212,12 @@ std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& c
       s << gnuplot_terminal(format, 1100, 650, 11) << "set output '" << out.string()
         << "'\nset grid ytics\nset logscale y\nset datafile missing NaN\n"
         << "set ylabel 'stiffness [N/mm]'\nset title 'Z-width on " << device << ": " << search << "'\n"
-        << "set key outside bottom center horizontal\nset yrange [" << lo / 2 << ":" << hi * 2 << "]\n";
+        << "set yrange [" << lo / 2 << ":" << hi * 2 << "]\n";
       if (single_b) {
         // Per stabilizer: K_max (a bar; hatched and marked >= when the search never found it unstable; a
         // triangle at K_min when unstable there already), and beside it the stiffness the hands felt at K_max.
-        s << "set style fill solid 0.7 border -1\nset boxwidth 0.36\nset xrange [-0.6:" << stabs.size() - 0.4
+        s << "set key outside bottom center horizontal\n"
+          << "set style fill solid 0.7 border -1\nset boxwidth 0.34\nset xrange [-0.6:" << stabs.size() - 0.4
           << "]\nset xtics (";
         for (std::size_t i = 0; i < stabs.size(); ++i) s << (i ? ", " : "") << "'" << stabs[i] << "' " << i;
         s << ") rotate by -30\n"
@@ -230,12 +231,18 @@ std::vector<std::filesystem::path> zwidth_plots(const std::vector<ZWidthCell>& c
           << d << " using (column(-2) + 0.19):6:7:8 with yerrorbars lc rgb 'black' pt 0 notitle, "
           << d << " using (column(-2)):9 with points pt 5 ps 1.2 lc rgb 'black' title '2(b_m - B)/T'\n";
       } else {
-        s << "set xlabel 'virtual damping B [N*s/m]'\nplot ";
+        // Per stabilizer, K_max over B: a line where it was found, a triangle up where the search top was
+        // still stable (K_max >= it), one down where the search bottom was already unstable (K_max < it);
+        // dashed, the stiffness the hands felt at K_max. The key beside the plot, clear of the x label.
+        s << "set key outside right top vertical\nset xlabel 'virtual damping B [N*s/m]'\n"
+          << "set label 1 'dashed: felt k_d at K_max' at graph 0.01, graph 0.97 left\nplot ";
         for (std::size_t i = 0; i < stabs.size(); ++i)
           s << (i ? ", " : "") << d << " index " << i << " using 1:2 with linespoints lw 2 lt " << i + 1 << " title '"
             << stabs[i] << "', " << d << " index " << i << " using 1:3 with points pt 9 ps 2 lt " << i + 1
             << " title '" << stabs[i] << ": >= (search top)', " << d << " index " << i
-            << " using 1:6 with lines dt 2 lt " << i + 1 << " notitle";
+            << " using 1:5 with points pt 11 ps 2 lt " << i + 1 << " title '" << stabs[i]
+            << ": < (search bottom)', " << d << " index " << i << " using 1:6 with lines dt 2 lt " << i + 1
+            << " notitle";
         s << ", " << d << " index 0 using 1:9 with lines dt 3 lc rgb 'black' title '2(b_m - B)/T'\n";
       }
       s.close();

@@ -62,8 +62,8 @@ def test_command_line_choices_and_commands(haptic):
     assert error_of(haptic("bench", FLAT_WALL, "--plot-format", "svgg", "--plots", "unused")) == (
         '--plot-format "svgg": expected png, svg or png,svg, found "svgg"; did you mean "svg"?')
     assert error_of(haptic("bnech", FLAT_WALL)) == (
-        'unknown command "bnech"; did you mean "bench"? (commands: bench, map, perf, plugins, run, soak, validate, '
-        "view, zwidth)")
+        'unknown command "bnech"; did you mean "bench"? (commands: bench, claims, map, perf, plugins, report, run, soak, '
+        "validate, view, zwidth)")
 
 
 def test_lists_take_spaces(haptic):

@@ -51,3 +51,19 @@ def test_a_folder_asked_for_is_created_and_a_checked_file_not_left_behind(haptic
     log = tmp_path / "log.csv"
     failed = haptic("run", FLAT_WALL, "--fast", "--record", log, "--stabilizer", "no_such_stabilizer")
     assert failed.rc == 1 and not log.exists()
+
+
+def test_the_claims_search_and_the_report_check_their_outputs_first(haptic, tmp_path):
+    out = tmp_path / "missing" / "regions.json"
+    refused(haptic("claims", "search", FLAT_SURFACE, "--no-progress", "--json", out),
+            f"--json {out}: the folder {out.parent} does not exist (create it, or write elsewhere); nothing was run")
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    for option in ("--maps", "--favourable"):
+        refused(haptic("claims", "search", FLAT_SURFACE, "--no-progress", option, blocker / "d"),
+                f"{option} {blocker / 'd'}: cannot create the folder (Not a directory); nothing was run")
+    refused(haptic("report", FLAT_SURFACE, "--no-progress", "--out", blocker / "report"),
+            f"--out {blocker / 'report'}: cannot create the folder (Not a directory); nothing was run")
+    md = tmp_path / "missing" / "report.md"
+    refused(haptic("report", FLAT_SURFACE, "--no-progress", "--markdown", md),
+            f"--markdown {md}: the folder {md.parent} does not exist (create it, or write elsewhere); nothing was run")

@@ -68,3 +68,36 @@ def test_zwidth_bars_mark_a_censored_search(haptic, tmp_path):
     assert "title 'stable at the search top: K_max >= this'" in script and "sprintf('>= %g', $3)" in script
     assert "title 'felt k_d at K_max (median, IQR)'" in script
     assert (tmp_path / "zwidth_PHANToM_Premium_1_5.png").is_file()
+
+
+def test_zwidth_over_damping_marks_both_censored_ends(haptic, tmp_path):
+    # none is unstable at 20 N/mm already (K_max < the search bottom); sfa is stable at 50 N/mm (>= the top).
+    r = haptic("zwidth", FLAT_SURFACE, "--stabilizers", "none, sfa", "--damping", "0,0.2 N*s/m", "--operators", "2",
+               "--steps", "1", "--k-min", "20 N/mm", "--k-max", "50 N/mm", "--duration", "2 s", "--no-progress",
+               "--plots", tmp_path)
+    assert r.rc == 0, r.err
+    blocks, block = {}, None
+    for line in (tmp_path / "data" / "zwidth_PHANToM_Premium_1_5.dat").read_text().split("\n"):
+        if line.startswith("# ") and "N/mm" not in line:
+            block = line[2:]
+        elif line and not line.startswith("#"):
+            blocks.setdefault(block, []).append([float(v) for v in line.split()])
+    assert [row[4] for row in blocks["none"]] == [20, 20] and all(math.isnan(row[1]) for row in blocks["none"])
+    assert [row[2] for row in blocks["sfa"]] == [50, 50]
+    script = (tmp_path / "data" / "zwidth_PHANToM_Premium_1_5_png.gp").read_text()
+    assert "using 1:5 with points pt 11 ps 2 lt 1 title 'none: < (search bottom)'" in script
+    assert "using 1:3 with points pt 9 ps 2 lt 2 title 'sfa: >= (search top)'" in script
+    # The key beside the plot, not under it where the x label is.
+    assert "set key outside right top vertical" in script and "set key outside bottom" not in script
+
+
+def test_claim_maps_in_mm_and_mm_per_s(haptic, tmp_path):
+    r = haptic("claims", "search", "tests/fixtures/scenes/claims/search.json", "--no-progress", "--maps", tmp_path)
+    assert r.rc == 0, r.err
+    scripts = sorted(tmp_path.glob("*.gp"))
+    assert scripts
+    text = scripts[0].read_text()
+    assert "landing speed [mm/s]" in text and "[m/s]" not in text
+    column = 0 if "set xlabel 'landing speed" in text else 1
+    speeds = [float(line.split()[column]) for line in scripts[0].with_suffix(".dat").read_text().split("\n")[1:] if line]
+    assert speeds and min(speeds) >= 20 and max(speeds) <= 300  # the fixture's 20-300 mm/s, drawn in mm/s

@@ -13,28 +13,32 @@ using haptic::bench::decimate_series;
 using haptic::bench::PixelGrid;
 
 TEST_CASE("a series keeps each pixel column's lowest and highest sample", "[plots]") {
-  // 10 s at 1 kHz of a 3 Hz sine and a spike, into 200 columns.
+  // 8 s at 1024 Hz of a 3 Hz sine and a spike, into 256 columns of 32 samples (exact in binary, so
+  // that a column's samples are i / 32 here as in the grid).
   std::vector<double> t, y;
-  for (int i = 0; i < 10000; ++i) {
-    t.push_back(i * 1e-3);
-    y.push_back(std::sin(2 * std::numbers::pi * 3 * t.back()) + (i == 5003 ? 4.0 : 0.0));
+  for (int i = 0; i < 8192; ++i) {
+    t.push_back(i / 1024.0);
+    y.push_back(std::sin(2 * std::numbers::pi * 3 * t.back()) + (i == 4099 ? 4.0 : 0.0));
   }
-  const PixelGrid grid{0, 10, 200, -1, 5, 100};
+  const PixelGrid grid{0, 8, 256, -1, 5, 100};
   const auto kept = decimate_series(t, y, grid);
-  CHECK(kept.size() <= 2 * 200);
+  CHECK(kept.size() <= 2 * 256 + 1);
+  CHECK(kept.size() > 256);  // the sine moves in every column
   for (std::size_t k = 1; k < kept.size(); ++k) CHECK(kept[k] > kept[k - 1]);
+  CHECK(kept.front() == 0);
+  CHECK(kept.back() == 8191);
   // Every column's extremes survive: the spike, and the sine's peaks.
   double highest = -1e9;
   for (const auto i : kept) highest = std::max(highest, y[i]);
-  CHECK(highest == Approx(4.0 + std::sin(2 * std::numbers::pi * 3 * 5.003)));
-  for (int column = 0; column < 200; ++column) {
+  CHECK(highest == Approx(4.0 + std::sin(2 * std::numbers::pi * 3 * (4099 / 1024.0))));
+  for (int column = 0; column < 256; ++column) {
     double lo = 1e9, hi = -1e9, kept_lo = 1e9, kept_hi = -1e9;
-    for (int i = column * 50; i < (column + 1) * 50; ++i) {
+    for (int i = column * 32; i < (column + 1) * 32; ++i) {
       lo = std::min(lo, y[i]);
       hi = std::max(hi, y[i]);
     }
     for (const auto i : kept)
-      if (static_cast<int>(i) / 50 == column) {
+      if (static_cast<int>(i) / 32 == column) {
         kept_lo = std::min(kept_lo, y[i]);
         kept_hi = std::max(kept_hi, y[i]);
       }

@@ -19,7 +19,7 @@ const nlohmann::json& standard_labels();
 nlohmann::json with_standard_labels(const nlohmann::json& scene_settings);
 
 // Checks that `label` is a label of `settings` or a stabilizer plugin; an
-// unknown name throws Error starting with `where`, with "did you mean" over
+// unknown name throws PluginError starting with `where`, with "did you mean" over
 // the plugins and the labels, and both lists.
 void check_label(const std::string& label, const nlohmann::json& settings, PluginRegistry& registry,
                  const std::string& where);
