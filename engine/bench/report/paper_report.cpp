@@ -1,5 +1,6 @@
 #include "haptic/bench/report/paper_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -87,7 +88,7 @@ PaperReport paper_report(const std::vector<std::string>& files, const fs::path& 
   }
   auto records = run_matrix(plan.scenes, plan.matrix, plan.runs, registry, ro);
   const nlohmann::json report = make_report(plan.matrix, plan.runs.size(), std::move(records));
-  if (plots) plots->draw();
+  if (plots) plots->draw(std::max(1, o.jobs));
 
   std::vector<Entry> entries;
   for (std::size_t s = 0; s < plan.scenes.size(); ++s) {
