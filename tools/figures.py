@@ -24,7 +24,7 @@ comparison and kept from the run.
 
     tools/figures.py --write [PAGE...]          rerun every figure and rewrite the pages
     tools/figures.py --write --exact [PAGE...]  only the exact ones
-    tools/figures.py --check [PAGE...]          the test (docs.figures)
+    tools/figures.py --check [PAGE...]          the tests (docs.figures.PAGE)
 """
 import argparse
 import difflib

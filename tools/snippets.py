@@ -27,7 +27,7 @@ A marker on the line before a block says what else to do with it:
 A block that is none of these and has no marker is an error: the tool must
 know every snippet. Figure blocks (tools/figures.py) are not snippets.
 
-    tools/snippets.py --check [PAGE...]   run every snippet (the test docs.snippets)
+    tools/snippets.py --check [PAGE...]   run every snippet (the tests docs.snippets.PAGE)
     tools/snippets.py --links [PAGE...]   the links and file names (the test docs.links)
     tools/snippets.py --list [PAGE...]    what each snippet is, without running it
     tools/snippets.py --brief ARGS...     run `haptic ARGS` briefly (what the snippets' `haptic` is)
@@ -95,6 +95,12 @@ def brief(args):
                 i = args.index(axis)
                 args[i + 1] = re.sub(r":\d+(\s*\S*)$", r":2\1", args[i + 1]) if args[i + 1].count(":") >= 2 \
                     else args[i + 1]
+    elif sub == "claims" and rest[:1] == ["search"]:
+        option("--points", "2")
+        args.extend(["--set", "duration=0.3 s"])
+    elif sub == "report":
+        option("--operators", "2")
+        option("--points", "2")
     elif sub == "soak":
         option("--hours", "0.0001")
     elif sub == "perf":

@@ -5,7 +5,4 @@ add_executable(haptic ${HAPTIC_CLI_SOURCES})
 haptic_use_precompiled_header(TARGET haptic HEADER ${PROJECT_SOURCE_DIR}/cmake/pch/library_pch.hpp)
 target_link_libraries(haptic PRIVATE haptic::engine haptic::bench haptic::view haptic_allocation_counter CLI11::CLI11)
 set_target_properties(haptic PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-# Not in unity builds: each subcommand's file registers itself through the
-# same file-local names (setup, registration).
-set_target_properties(haptic PROPERTIES UNITY_BUILD OFF)
 install(TARGETS haptic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,7 +21,7 @@
 #include "haptic/errors.hpp"
 #include "haptic/override_keys.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::bench_command {
 namespace {
 
 void write_json(const std::string& file, const nlohmann::json& report) {
@@ -181,4 +181,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::bench_command

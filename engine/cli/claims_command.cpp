@@ -11,7 +11,7 @@
 #include "haptic/errors.hpp"
 #include "haptic/override_keys.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::claims_command {
 namespace {
 
 void setup(CLI::App& app) {
@@ -79,4 +79,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::claims_command

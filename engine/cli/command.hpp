@@ -1,7 +1,9 @@
 #pragma once
 // Subcommands of `haptic` register themselves: each file defines one
 // subcommand and a static CommandRegistration, so adding a command touches
-// no other file.
+// no other file. Each file's names live in its own namespace
+// (haptic::cli::bench_command, ...), so the files can share one translation
+// unit in a unity build.
 #include <string>
 #include <vector>
 

@@ -16,7 +16,7 @@
 #include "haptic/override_keys.hpp"
 #include "haptic/units.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::map_command {
 namespace {
 
 // An axis of a dimensional key is written with its unit, which then labels the figure's axis; a bare
@@ -116,4 +116,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::map_command

@@ -18,7 +18,7 @@
 #include "haptic/scene_builder.hpp"
 #include "haptic/simulator.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::perf_command {
 namespace {
 
 struct Options {
@@ -131,4 +131,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::perf_command

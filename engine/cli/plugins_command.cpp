@@ -7,7 +7,7 @@
 #include "command.hpp"
 #include "haptic/device_profile.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::plugins_command {
 namespace {
 
 void setup(CLI::App& app) {
@@ -67,4 +67,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::plugins_command

@@ -9,7 +9,7 @@
 #include "haptic/bench/report/paper_report.hpp"
 #include "haptic/errors.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::report_command {
 namespace {
 
 void setup(CLI::App& app) {
@@ -54,4 +54,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::report_command

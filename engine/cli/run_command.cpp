@@ -19,7 +19,7 @@
 #include "haptic/view/live_source.hpp"
 #include "haptic/view/view_server.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::run_command {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -178,4 +178,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::run_command

@@ -14,7 +14,7 @@
 #include "haptic/errors.hpp"
 #include "haptic/support/allocation_counter.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::soak_command {
 namespace {
 
 void setup(CLI::App& app) {
@@ -100,4 +100,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::soak_command

@@ -14,7 +14,7 @@
 #include "haptic/simulation.hpp"
 #include "haptic/units.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::validate_command {
 namespace {
 
 std::string mm(const Eigen::Vector3d& v) {
@@ -142,4 +142,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::validate_command

@@ -11,7 +11,7 @@
 #include "haptic/view/log_source.hpp"
 #include "haptic/view/view_server.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::view_command {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -69,4 +69,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::view_command

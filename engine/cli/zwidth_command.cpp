@@ -17,7 +17,7 @@
 #include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 
-namespace haptic::cli {
+namespace haptic::cli::zwidth_command {
 namespace {
 
 
@@ -99,4 +99,4 @@ void setup(CLI::App& app) {
 const CommandRegistration registration{&setup};
 
 }  // namespace
-}  // namespace haptic::cli
+}  // namespace haptic::cli::zwidth_command

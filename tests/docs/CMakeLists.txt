@@ -1,22 +1,35 @@
-# The docs cannot drift from the code. Label "docs": the sanitizer stage of
-# CI leaves these out (they check text and commands, and the Release tree
-# already did).
-#   docs.figures   every exact figure of README.md and docs/*.md is rerun and compared (tools/figures.py)
-#   docs.snippets  every scene and command snippet is validated or run briefly (tools/snippets.py)
-#   docs.links     no page points outside the repository
+# The docs cannot drift from the code: for each page (README.md, docs/*.md)
+#   docs.figures.PAGE   its exact figures are rerun and compared (tools/figures.py)
+#   docs.snippets.PAGE  its scene and command snippets are validated or run briefly (tools/snippets.py)
+# and docs.links: no page points outside the repository. One test a page, so
+# that CTest spreads the pages over its jobs. Label "docs": the sanitizer
+# stage of CI leaves these out (they check text and commands, and the
+# Release tree already did).
 find_program(HAPTIC_PYTHON3 python3 REQUIRED)
 set(_haptic_docs_env HAPTIC=$<TARGET_FILE:haptic> HAPTIC_BUILD=${PROJECT_BINARY_DIR}
     HAPTIC_PYTHONPATH=${PROJECT_BINARY_DIR}/python HAPTIC_PLUGIN_PATH=)
-add_test(NAME docs.figures
-  COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
-          ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_test(NAME docs.snippets
-  COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
-          ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/snippets.py --check
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+file(GLOB _haptic_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+list(PREPEND _haptic_doc_pages ${PROJECT_SOURCE_DIR}/README.md)
+set(_haptic_doc_tests docs.links)
+foreach(_page IN LISTS _haptic_doc_pages)
+  get_filename_component(_name "${_page}" NAME_WE)
+  file(READ "${_page}" _text)
+  if(_text MATCHES "<!-- figure ")
+    add_test(NAME docs.figures.${_name}
+      COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
+              ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check ${_page}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    list(APPEND _haptic_doc_tests docs.figures.${_name})
+  endif()
+  if(_text MATCHES "```|\n\n    ")
+    add_test(NAME docs.snippets.${_name}
+      COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
+              ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/snippets.py --check ${_page}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    list(APPEND _haptic_doc_tests docs.snippets.${_name})
+  endif()
+endforeach()
 add_test(NAME docs.links
   COMMAND ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/snippets.py --links
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(docs.figures docs.snippets PROPERTIES LABELS docs TIMEOUT 600)
-set_tests_properties(docs.links PROPERTIES LABELS docs TIMEOUT 60)
+set_tests_properties(${_haptic_doc_tests} PROPERTIES LABELS docs TIMEOUT 600)
