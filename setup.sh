@@ -18,6 +18,9 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pandas \
   chromium $node_packages
 launcher=""; command -v ccache >/dev/null && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release $launcher
+# A unity build (sources compiled several to a file, docs/building.md "Build
+# time"): the first build takes a third less; for editing one file at a time,
+# reconfigure with -DCMAKE_UNITY_BUILD=OFF.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON $launcher
 cmake --build build -j2
 build/bin/haptic run scenes/flat_wall.json --fast

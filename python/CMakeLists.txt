@@ -10,7 +10,10 @@ file(GLOB HAPTIC_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 # NO_EXTRAS: no LTO (a long link on 2 cores for no measurable gain: the hot loop is in libhaptic_engine).
 pybind11_add_module(haptic_python MODULE NO_EXTRAS ${HAPTIC_PYTHON_SOURCES})
 target_link_libraries(haptic_python PRIVATE haptic::engine haptic::bench)
+# Not unity-built (a unity build of setup.sh's tree): its binding files are
+# few and large, and kept apart.
 set_target_properties(haptic_python PROPERTIES
+  UNITY_BUILD OFF
   OUTPUT_NAME _haptic
   LIBRARY_OUTPUT_DIRECTORY "${HAPTIC_PYTHON_PACKAGE_DIR}")
 

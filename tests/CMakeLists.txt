@@ -19,6 +19,13 @@ target_compile_definitions(haptic_test_support PUBLIC
 # every test executable (cmake/PrecompiledHeaders.cmake).
 haptic_precompiled_header(NAME haptic_test_pch HEADER ${CMAKE_CURRENT_SOURCE_DIR}/support/test_pch.hpp PIE
   LIBRARIES haptic_test_support Catch2::Catch2)
+# The tests' own code (assertions, set-up) at -O1 in optimized builds: -O3
+# made it most of a Release build's time, and what they run (the engine, the
+# plugins) keeps its -O3. The precompiled header must agree.
+set(HAPTIC_TEST_OPTIMIZATION $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+if(TARGET haptic_test_pch)
+  target_compile_options(haptic_test_pch PRIVATE ${HAPTIC_TEST_OPTIMIZATION})
+endif()
 
 # haptic_add_test(NAME n SOURCES ... [LIBRARIES ...] [DEPENDS ...] [PLUGINS name... | ALL])
 # One Catch2 binary per folder: per folder of tests/engine (which mirrors
@@ -32,6 +39,7 @@ function(haptic_add_test)
   add_executable(${T_NAME} ${T_SOURCES} $<TARGET_OBJECTS:haptic_test_main>)
   target_link_libraries(${T_NAME} PRIVATE haptic_test_support Catch2::Catch2 ${T_LIBRARIES})
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  target_compile_options(${T_NAME} PRIVATE ${HAPTIC_TEST_OPTIMIZATION})
   haptic_use_precompiled_header(TARGET ${T_NAME} FROM haptic_test_pch)
   if("ALL" IN_LIST T_PLUGINS)
     get_property(_plugins GLOBAL PROPERTY HAPTIC_PLUGIN_TARGETS)

@@ -178,7 +178,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"bench", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::bench_command

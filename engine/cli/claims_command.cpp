@@ -76,7 +76,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"claims", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::claims_command

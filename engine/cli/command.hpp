@@ -5,6 +5,7 @@
 // (haptic::cli::bench_command, ...), so the files can share one translation
 // unit in a unity build.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -17,10 +18,12 @@ namespace haptic::cli {
 
 using CommandSetup = void (*)(CLI::App& app);
 
-std::vector<CommandSetup>& command_setups();
+// Every registered subcommand, by name; `haptic` sets them up in name order
+// (the order of static registrations depends on how the files are linked).
+std::vector<std::pair<std::string, CommandSetup>>& command_setups();
 
 struct CommandRegistration {
-  explicit CommandRegistration(CommandSetup setup) { command_setups().push_back(setup); }
+  CommandRegistration(const char* name, CommandSetup setup) { command_setups().emplace_back(name, setup); }
 };
 
 // Options every scene command shares.

@@ -12,8 +12,8 @@
 
 namespace haptic::cli {
 
-std::vector<CommandSetup>& command_setups() {
-  static std::vector<CommandSetup> setups;
+std::vector<std::pair<std::string, CommandSetup>>& command_setups() {
+  static std::vector<std::pair<std::string, CommandSetup>> setups;
   return setups;
 }
 
@@ -87,7 +87,9 @@ int main(int argc, char** argv) {
                "coupling, TDPA, energy bounding, ...)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "haptic 0.1.0");
-  for (auto setup : haptic::cli::command_setups()) setup(app);
+  auto& setups = haptic::cli::command_setups();
+  std::sort(setups.begin(), setups.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [name, setup] : setups) setup(app);
   // A misspelt command gets a hint, not CLI11's "not expected".
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

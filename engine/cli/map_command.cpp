@@ -24,7 +24,14 @@ namespace {
 void check_axis_units(bench::MapAxis& axis, const std::string& text, const char* option, const Scene& scene,
                       PluginRegistry& registry) {
   const auto key = override_key(scene, axis.path, registry);
-  if (!key || !axis.unit.empty() || (key->type != ConfigType::quantity && key->type != ConfigType::vector3)) return;
+  if (!key || (key->type != ConfigType::quantity && key->type != ConfigType::vector3)) return;
+  if (!axis.unit.empty()) {
+    const Dimension given = parse_dimension(axis.unit), expected = parse_dimension(key->unit);
+    if (given != expected)
+      throw Error(std::string(option) + " " + text + ": " + axis.path + " is a " + describe_dimension(expected) +
+                  ", the range is in " + axis.unit + " (a " + describe_dimension(given) + ")");
+    return;
+  }
   for (const double v : axis.values)
     if (needs_unit(nlohmann::json(v), key->unit)) {
       const std::string range = text.substr(text.find('=') + 1);
@@ -113,7 +120,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"map", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::map_command

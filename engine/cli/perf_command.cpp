@@ -128,7 +128,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"perf", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::perf_command

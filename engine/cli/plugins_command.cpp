@@ -64,7 +64,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"plugins", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::plugins_command

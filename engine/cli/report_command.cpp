@@ -51,7 +51,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"report", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::report_command

@@ -175,7 +175,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"run", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::run_command

@@ -97,7 +97,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"soak", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::soak_command

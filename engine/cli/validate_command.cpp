@@ -139,7 +139,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"validate", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::validate_command

@@ -66,7 +66,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"view", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::view_command

@@ -96,7 +96,7 @@ void setup(CLI::App& app) {
   });
 }
 
-const CommandRegistration registration{&setup};
+const CommandRegistration registration{"zwidth", &setup};
 
 }  // namespace
 }  // namespace haptic::cli::zwidth_command

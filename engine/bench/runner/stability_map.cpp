@@ -48,7 +48,12 @@ MapAxis parse_map_axis(const std::string& text, const std::string& option) {
       if (used != count.size() || count.empty()) throw std::invalid_argument("N is not a whole number");
       if (!end_unit.empty() && hi_unit.empty()) hi_unit = end_unit;
     }
+    // A unit written at one end is the other's too ("0.5 N/mm:20", "0.5:20 N/mm").
     if (lo_unit.empty()) lo_unit = hi_unit;
+    if (hi_unit.empty()) hi_unit = lo_unit;
+    if (parse_dimension(lo_unit) != parse_dimension(hi_unit))
+      throw Error(option + " " + text + ": " + lo_number + " " + lo_unit + " and " + hi_number + " " + hi_unit +
+                  " are not the same kind of quantity");
     a.unit = hi_unit.empty() ? lo_unit : hi_unit;
     const auto value = [](const std::string& number, const std::string& unit) {
       return parse_quantity(unit.empty() ? number : number + " " + unit).si;

@@ -34,11 +34,14 @@ nlohmann::json with_standard_labels(const nlohmann::json& scene_settings) {
 void check_label(const std::string& label, const nlohmann::json& settings, PluginRegistry& registry,
                  const std::string& where) {
   const std::string plugin = plugin_of(label, settings);
+  std::string refused;  // the registry's account of plugin files it refused (a wrong ABI, ...)
   try {
     registry.get(PluginKind::stabilizer, plugin);
     return;
   } catch (const PluginError& e) {
     if (plugin != label) throw PluginError(where + ": label \"" + label + "\": " + e.what());
+    const std::string message = e.what();
+    if (const auto at = message.find("refused "); at != std::string::npos) refused = "; " + message.substr(at);
   }
   std::vector<std::string> plugins, labels;
   for (const auto& p : registry.plugins())
@@ -53,7 +56,7 @@ void check_label(const std::string& label, const nlohmann::json& settings, Plugi
     return out.empty() ? std::string("none") : out;
   };
   throw PluginError(where + ": unknown stabilizer \"" + label + "\"" + did_you_mean(label, names) +
-              " (plugins: " + list(plugins) + "; labels: " + list(labels) + ")");
+              " (plugins: " + list(plugins) + "; labels: " + list(labels) + ")" + refused);
 }
 
 std::string labels_table(const nlohmann::json& settings) {

@@ -82,11 +82,21 @@ bool bare(const json& value, const ConfigKey& key) {
   return needs_unit(value, key.unit);
 }
 
+// "5 mm" -> true; 5, "5", "0" -> false.
+bool has_unit(const json& value) {
+  if (!value.is_string()) return false;
+  try {
+    return parse_quantity(value.get<std::string>()).dimension != Dimension{};
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 std::optional<ConfigKey> override_key(const Scene& scene, const std::string& path, PluginRegistry& registry) {
   const auto [first, rest] = head(path);
-  if (first == "devices" && scene.device_count() > 1) {
+  if (first == "devices") {  // a list of one device too
     const auto [number, below] = head(rest);
     const auto index = index_of(number, scene.device_count());
     if (!index) return std::nullopt;
@@ -124,9 +134,12 @@ void check_override_units(const Scene& scene, std::span<const std::string> overr
                                           "--set " + path + "="));
     // A vector: each element with its unit, e.g. ["0 mm", "5 mm", "0 mm"].
     std::string example = "--set '" + path + "=[";
-    for (std::size_t i = 0; i < value.size(); ++i)
-      example += (i ? ", \"" : "\"") + (value[i].is_string() ? value[i].get<std::string>() : value[i].dump()) + " " +
-                 display_unit(key->unit).symbol + "\"";
+    // (an element written with its unit keeps it as written)
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string written = value[i].is_string() ? value[i].get<std::string>() : value[i].dump();
+      example += (i ? ", \"" : "\"") + written + (has_unit(value[i]) ? "" : " " + display_unit(key->unit).symbol) +
+                 "\"";
+    }
     const std::string kind = describe_dimension(parse_dimension(key->unit));
     throw SceneError(where + ": each " + kind.substr(0, kind.find(" (")) +
                      " needs its unit on the command line (bare, the numbers would be " + key->unit + "), e.g. " +

@@ -53,6 +53,9 @@ std::vector<ResolvedPlugin> resolve_plugins(const Scene& scene, std::size_t inde
   std::vector<ResolvedPlugin> out;
   nlohmann::json derived = nlohmann::json::object();
   registry.create_device(d.device, context_for(scene, d, derived));
+  // The profile's keys (damping, mass, workspace, ...) are the core's: derived
+  // here, the same for every device plugin.
+  device_info_from_config(registry.configure(PluginKind::device, d.device), &derived);
   out.push_back({PluginKind::device, d.device.plugin, d.device.where, resolve(PluginKind::device, d.device, registry, derived)});
 
   derived = nlohmann::json::object();

@@ -96,7 +96,7 @@ std::unique_ptr<ReplayDevice> make_replay_device(const haptic::PluginContext& co
     throw haptic::SceneError(c.where() + ".file: cannot find the replay log \"" + file + "\" (looked for " +
                              path.string() + ")");
   ReplayLog log = load_replay_log(path, path.string(), columns);
-  return std::make_unique<ReplayDevice>(haptic::device_info_from_config(c, context.derived), std::move(log));
+  return std::make_unique<ReplayDevice>(haptic::device_info_from_config(c), std::move(log));
 }
 
 const haptic::PluginDescriptor* descriptor() {

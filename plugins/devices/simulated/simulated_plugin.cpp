@@ -40,7 +40,7 @@ std::unique_ptr<SimulatedDevice> make_simulated_device(const haptic::PluginConte
   if (context.config == nullptr) throw haptic::DeviceError("simulated device: no configuration");
   const haptic::Config& c = *context.config;
   SimulatedDeviceParams p;
-  p.info = haptic::device_info_from_config(c, context.derived);
+  p.info = haptic::device_info_from_config(c);
   const auto need = [&](const char* key, double v) {
     if (std::isnan(v))
       throw haptic::SceneError(c.where() + "." + key +

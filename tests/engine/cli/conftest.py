@@ -37,6 +37,11 @@ def haptic():
     return run
 
 
+def build_dir():
+    """The build tree of the binary under test (its bin/haptic's parent's parent)."""
+    return pathlib.Path(os.environ.get("HAPTIC_CLI", str(SOURCE_DIR / "build" / "bin" / "haptic"))).parents[1]
+
+
 def fixture(name):
     """A fixture scene, as the tests name it on the command line (relative to the source tree)."""
     return str((FIXTURES / name).relative_to(SOURCE_DIR))

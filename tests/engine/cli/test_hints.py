@@ -1,7 +1,7 @@
 # "Did you mean" wherever a name is checked: plugin, operator and segment
 # keys and types, stabilizer plugins and labels, device profiles, command-line
 # choices and commands. Lists take spaces.
-from conftest import FLAT_SURFACE, FLAT_WALL, fixture
+from conftest import FLAT_SURFACE, FLAT_WALL, build_dir, fixture
 
 STABILIZERS = "damping, energy_bounding, extended_sfa, none, sfa, tdpa, virtual_coupling"
 
@@ -71,3 +71,13 @@ def test_lists_take_spaces(haptic):
                 "duration=0.3 s", "--no-progress")
     assert ok.rc == 0, ok.err
     assert "\n1.00      sfa" in ok.out and "\n2.00      none" in ok.out
+
+
+def test_a_refused_plugin_file_is_named_with_its_reason(haptic):
+    # A stabilizer built for another plugin ABI: the bench names it and says why, not only "unknown".
+    wrong_abi = build_dir() / "tests" / "bad_plugins" / "wrong_abi"
+    message = error_of(haptic("bench", FLAT_WALL, "--stabilizers", "future", "--plugin-path", wrong_abi,
+                              "--no-progress"))
+    assert message.startswith('scenes/flat_wall.json: unknown stabilizer "future"'), message
+    assert f"; refused {wrong_abi}/libhaptic_test_wrong_abi.so: " in message, message
+    assert "ABI" in message, message

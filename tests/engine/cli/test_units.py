@@ -1,7 +1,7 @@
 # Units at the edges, always explicit: on the command line a dimensional value
 # carries its unit, or is refused with the unit and an example before anything
 # runs (a bare 0 stays allowed).
-from conftest import FLAT_SURFACE, FLAT_WALL
+from conftest import FLAT_SURFACE, FLAT_WALL, fixture
 
 
 def refused(result, message):
@@ -33,6 +33,15 @@ def test_set_finds_the_key_in_every_table(haptic):
             "scenes/flat_wall.json: --set device.initial_position=[0, 0.005, 0]: each length needs its unit on the "
             'command line (bare, the numbers would be m), e.g. --set \'device.initial_position=["0 mm", "0.005 mm", '
             '"0 mm"]\'')
+    # An element written with its unit keeps it in the example.
+    refused(haptic("validate", FLAT_WALL, "--set", 'device.initial_position=["0 mm", 0.005, 0]'),
+            "scenes/flat_wall.json: --set device.initial_position=[\"0 mm\", 0.005, 0]: each length needs its unit on "
+            'the command line (bare, the numbers would be m), e.g. --set \'device.initial_position=["0 mm", "0.005 mm", '
+            '"0 mm"]\'')
+    # A scene's list of one device is checked as well as a list of several.
+    refused(haptic("validate", fixture("one_device_list.json"), "--set", "devices.0.stabilizer.kv=0.8"),
+            'tests/engine/cli/fixtures/one_device_list.json: --set devices.0.stabilizer.kv=0.8: a stiffness needs its '
+            'unit on the command line (bare, 0.8 would be 0.8 N/m), e.g. --set devices.0.stabilizer.kv="0.8 N/mm"')
     refused(haptic("validate", FLAT_WALL, "--set", "operator.force.1=-1"),
             'scenes/flat_wall.json: --set operator.force.1=-1: a force needs its unit on the command line (bare, -1 '
             'would be -1 N), e.g. --set operator.force.1="-1 N"')
@@ -78,3 +87,11 @@ def test_search_and_map_ranges_take_their_units(haptic):
                    "objects.0.material.stiffness=0.5:20 N/mm"),
             '--x operator.grip_damping=0.1:5: a damping needs its unit on the command line (bare, 0.1:5 would be '
             '0.1:5 N*s/m), e.g. --x operator.grip_damping="0.1:5 N*s/m"')
+    # A unit written at one end is the other's too; a unit of the wrong kind is refused.
+    refused(haptic("map", FLAT_SURFACE, "--x", "operator.grip_damping=0.1:5 N*s/m", "--y",
+                   "objects.0.material.stiffness=0.5 N/mm:1 mm"),
+            "--y objects.0.material.stiffness=0.5 N/mm:1 mm: 0.5 N/mm and 1 mm are not the same kind of quantity")
+    refused(haptic("map", FLAT_SURFACE, "--x", "operator.grip_damping=0.1:5 N*s/m", "--y",
+                   "objects.0.material.stiffness=1:10 mm"),
+            "--y objects.0.material.stiffness=1:10 mm: objects.0.material.stiffness is a stiffness (N/m), the range is "
+            "in mm (a length (m))")
