@@ -14,20 +14,18 @@ set(_haptic_doc_tests docs.links)
 foreach(_page IN LISTS _haptic_doc_pages)
   get_filename_component(_name "${_page}" NAME_WE)
   file(READ "${_page}" _text)
-  if(_text MATCHES "<!-- figure ")
-    add_test(NAME docs.figures.${_name}
-      COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
-              ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/figures.py --check ${_page}
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    list(APPEND _haptic_doc_tests docs.figures.${_name})
-  endif()
-  if(_text MATCHES "```|\n\n    ")
-    add_test(NAME docs.snippets.${_name}
-      COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
-              ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/snippets.py --check ${_page}
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    list(APPEND _haptic_doc_tests docs.snippets.${_name})
-  endif()
+  # figures.py for a page with figures, snippets.py for one with blocks.
+  foreach(_check IN ITEMS "figures;<!-- figure " "snippets;```|\n\n    ")
+    list(GET _check 0 _tool)
+    list(GET _check 1 _pattern)
+    if(_text MATCHES "${_pattern}")
+      add_test(NAME docs.${_tool}.${_name}
+        COMMAND ${CMAKE_COMMAND} -E env ${_haptic_docs_env}
+                ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/${_tool}.py --check ${_page}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      list(APPEND _haptic_doc_tests docs.${_tool}.${_name})
+    endif()
+  endforeach()
 endforeach()
 add_test(NAME docs.links
   COMMAND ${HAPTIC_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/snippets.py --links
