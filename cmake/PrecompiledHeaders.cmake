@@ -4,6 +4,7 @@
 # and reused by every target of its kind:
 #   libraries  cmake/pch/library_pch.hpp  (-fPIC: the engine, bench, view, plugins)
 #   tests      tests/support/test_pch.hpp (-fPIE: the test executables)
+# and the Python module's own, cmake/pch/python_pch.hpp (pybind11).
 # GCC takes a precompiled header only when the flags match; where they do
 # not (a target with its own -O3), it reads the header's text instead, so a
 # mismatch costs time, never correctness. The headers carry no haptic

@@ -11,7 +11,8 @@ file(GLOB HAPTIC_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 pybind11_add_module(haptic_python MODULE NO_EXTRAS ${HAPTIC_PYTHON_SOURCES})
 target_link_libraries(haptic_python PRIVATE haptic::engine haptic::bench)
 # Not unity-built (a unity build of setup.sh's tree): its binding files are
-# few and large, and kept apart.
+# few and large, and kept apart; they share one precompiled header instead.
+haptic_use_precompiled_header(TARGET haptic_python HEADER ${PROJECT_SOURCE_DIR}/cmake/pch/python_pch.hpp)
 set_target_properties(haptic_python PROPERTIES
   UNITY_BUILD OFF
   OUTPUT_NAME _haptic

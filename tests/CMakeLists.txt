@@ -59,7 +59,14 @@ function(haptic_add_test)
   if(T_DEPENDS)
     add_dependencies(${T_NAME} ${T_DEPENDS})
   endif()
-  catch_discover_tests(${T_NAME} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+  # The sanitizer tree leaves out the cases tagged [long]: each repeats one
+  # simulation over many hands, scenes or presses, reaches no code the other
+  # cases miss, and takes most of a minute at -O0 under ASan. Release runs them.
+  set(_spec "")
+  if(HAPTIC_SANITIZE)
+    set(_spec TEST_SPEC "~[long]")
+  endif()
+  catch_discover_tests(${T_NAME} ${_spec} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
     PROPERTIES ENVIRONMENT "HAPTIC_PLUGIN_PATH=")
 endfunction()
 

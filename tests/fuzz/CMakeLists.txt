@@ -50,11 +50,25 @@ foreach(_name units stl hd_boundary dhd_boundary)
   haptic_fuzz_seeds(${_name} ${_files})
 endforeach()
 
+# What every target shares (its support, and outside libFuzzer its replay
+# main), and what both vendor boundaries share: compiled once.
+set(_support fuzz_support.cpp)
+if(NOT HAPTIC_FUZZ)
+  list(APPEND _support replay_main.cpp)
+endif()
+add_library(haptic_fuzz_support OBJECT ${_support})
+add_library(haptic_fuzz_vendor_boundary OBJECT vendor_boundary.cpp)
+foreach(_target haptic_fuzz_support haptic_fuzz_vendor_boundary)
+  target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_target} PRIVATE haptic::engine)
+  target_compile_definitions(${_target} PRIVATE HAPTIC_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+
 # haptic_add_fuzz_target(NAME n SOURCES ... LIBRARIES ... [DICT file] [DEFINITIONS ...])
 function(haptic_add_fuzz_target)
   cmake_parse_arguments(F "" "NAME;DICT" "SOURCES;LIBRARIES;DEFINITIONS;DEPENDS" ${ARGN})
   set(target fuzz_${F_NAME})
-  add_executable(${target} ${F_SOURCES} fuzz_support.cpp)
+  add_executable(${target} ${F_SOURCES} $<TARGET_OBJECTS:haptic_fuzz_support>)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE haptic::engine ${F_LIBRARIES})
   target_compile_definitions(${target} PRIVATE HAPTIC_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${F_DEFINITIONS})
@@ -86,7 +100,6 @@ function(haptic_add_fuzz_target)
     math(EXPR _timeout "${HAPTIC_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz_${F_NAME} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
   else()
-    target_sources(${target} PRIVATE replay_main.cpp)
     add_test(NAME fuzz_replay_${F_NAME} COMMAND ${target} ${_inputs})
   endif()
   set_tests_properties(fuzz_replay_${F_NAME} PROPERTIES LABELS fuzz-replay
@@ -105,12 +118,12 @@ haptic_add_fuzz_target(NAME obj SOURCES mesh_loader_fuzz.cpp DICT dictionaries/o
   LIBRARIES haptic_collision_bullet_static DEFINITIONS HAPTIC_FUZZ_MESH_SUFFIX=".obj")
 haptic_add_fuzz_target(NAME stl SOURCES mesh_loader_fuzz.cpp DICT dictionaries/stl.dict
   LIBRARIES haptic_collision_bullet_static DEFINITIONS HAPTIC_FUZZ_MESH_SUFFIX=".stl")
-haptic_add_fuzz_target(NAME hd_boundary SOURCES hd_boundary_fuzz.cpp vendor_boundary.cpp
+haptic_add_fuzz_target(NAME hd_boundary SOURCES hd_boundary_fuzz.cpp $<TARGET_OBJECTS:haptic_fuzz_vendor_boundary>
   LIBRARIES haptic_device_phantom_static haptic_collision_bullet_static haptic_stabilizer_none_static
   DEFINITIONS HAPTIC_FUZZ_SCRIPTED_HD="$<TARGET_FILE:haptic_fuzz_scripted_hd>"
   DEPENDS haptic_fuzz_scripted_hd)
 target_include_directories(fuzz_hd_boundary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scripted_hd)
-haptic_add_fuzz_target(NAME dhd_boundary SOURCES dhd_boundary_fuzz.cpp vendor_boundary.cpp
+haptic_add_fuzz_target(NAME dhd_boundary SOURCES dhd_boundary_fuzz.cpp $<TARGET_OBJECTS:haptic_fuzz_vendor_boundary>
   LIBRARIES haptic_device_forcedimension_static haptic_collision_bullet_static haptic_stabilizer_none_static
   DEFINITIONS HAPTIC_FUZZ_SCRIPTED_DHD="$<TARGET_FILE:haptic_fuzz_scripted_dhd>"
   DEPENDS haptic_fuzz_scripted_dhd)

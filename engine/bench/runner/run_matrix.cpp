@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 
 #include <limits>
@@ -63,21 +62,21 @@ std::vector<double> parse_quantity_list(const std::string& text, const char* si_
   std::vector<std::string> items;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) items.push_back(trim(item));
-  // A unit written once at the end ("1,3,5 N/mm", "1,3,5N/mm") applies to every bare number.
-  const auto number_end = [](const std::string& item) {
-    double v = 0;
-    const char* first = item.data() + (item.starts_with('+') ? 1 : 0);
-    return static_cast<std::size_t>(std::from_chars(first, item.data() + item.size(), v).ptr - item.data());
-  };
+  // A unit written once at the end ("1,3,5 N/mm", "1,3,5N/mm") applies to
+  // every bare number; "scene" carries none ("1,5 N/mm,scene": on the 5).
   std::string unit;
-  if (!items.empty()) unit = trim(items.back().substr(number_end(items.back())));
+  for (auto it = items.rbegin(); it != items.rend(); ++it)
+    if (!(scene_allowed && *it == "scene")) {
+      unit = split_written_quantity(*it).unit;
+      break;
+    }
   std::vector<double> out;
   for (const auto& item : items) {
     if (scene_allowed && item == "scene") {
       out.push_back(std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    const bool has_unit = number_end(item) < item.size();
+    const bool has_unit = !split_written_quantity(item).unit.empty();
     const std::string text_item = has_unit || unit.empty() ? item : item + " " + unit;
     if (needs_unit(nlohmann::json(text_item), si_unit))
       throw Error(needs_unit_message(option + " \"" + text + "\"", text, si_unit, option + " "));

@@ -1,6 +1,5 @@
 #include "haptic/bench/runner/stability_map.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -27,22 +26,12 @@ MapAxis parse_map_axis(const std::string& text, const std::string& option) {
   if (parts.size() < 2 || parts.size() > 3)
     throw Error(option + " " + text + ": expected LO:HI or LO:HI:N after the path");
   // Each part: a number and the unit after it ("" when bare).
-  const auto split = [](const std::string& part) {
-    const auto first = part.find_first_not_of(' ');
-    const std::string p = first == std::string::npos ? part : part.substr(first);
-    double v = 0;
-    const char* begin = p.data() + (p.starts_with('+') ? 1 : 0);
-    const auto used = static_cast<std::size_t>(std::from_chars(begin, p.data() + p.size(), v).ptr - p.data());
-    const auto unit_first = p.find_first_not_of(' ', used);
-    return std::pair<std::string, std::string>(p.substr(0, used),
-                                               unit_first == std::string::npos ? "" : p.substr(unit_first));
-  };
-  auto [lo_number, lo_unit] = split(parts[0]);
-  auto [hi_number, hi_unit] = split(parts[1]);
+  auto [lo_number, lo_unit] = split_written_quantity(parts[0]);
+  auto [hi_number, hi_unit] = split_written_quantity(parts[1]);
   int n = 8;
   try {
     if (parts.size() == 3) {
-      const auto [count, end_unit] = split(parts[2]);
+      const auto [count, end_unit] = split_written_quantity(parts[2]);
       std::size_t used = 0;
       n = std::stoi(count, &used);
       if (used != count.size() || count.empty()) throw std::invalid_argument("N is not a whole number");

@@ -30,6 +30,15 @@ BOOST_SYMBOL_VISIBLE Dimension parse_dimension(std::string_view unit);
 // "5 N/mm" -> {5000, N/m}. A bare number is dimensionless.
 BOOST_SYMBOL_VISIBLE Quantity parse_quantity(std::string_view text);
 
+// A quantity's text split where its number ends, both parts trimmed and the
+// unit not parsed: "5 N/mm" -> {"5", "N/mm"}, "2s" -> {"2", "s"}, "inf mm" ->
+// {"inf", "mm"}, "5" -> {"5", ""}, "N/mm" -> {"", "N/mm"}.
+struct WrittenQuantity {
+  std::string number;
+  std::string unit;
+};
+BOOST_SYMBOL_VISIBLE WrittenQuantity split_written_quantity(std::string_view text);
+
 // A JSON value (number = already SI, string = quantity with unit) converted
 // to SI and checked against `unit` (e.g. "N/m"). `where` names the value in
 // messages (file and JSON path). Throws UnitError.

@@ -25,12 +25,8 @@ constexpr double kFarBelowKp = 1.0 / 20.0;
 bool written_bare(const json& raw) {
   if (raw.is_number()) return true;
   if (!raw.is_string()) return false;
-  const std::string t = raw.get<std::string>();
-  try {
-    return parse_quantity(t).dimension == Dimension{} && t.find_first_not_of("0123456789.eE+- ") == std::string::npos;
-  } catch (const std::exception&) {
-    return false;
-  }
+  const auto [number, unit] = split_written_quantity(raw.get<std::string>());
+  return !number.empty() && unit.empty();
 }
 
 const json& at_path(const json& doc, std::initializer_list<std::string> path) {

@@ -114,26 +114,28 @@ struct SplitQuantity {
   bool has_unit = false;  // false for a bare number such as "5"
 };
 
+// The length of the number `s` starts with (0 when none), its value in `value`.
+std::size_t number_length(std::string_view s, double& value) {
+  if (s.starts_with("inf") || s.starts_with("+inf")) {
+    value = std::numeric_limits<double>::infinity();
+    const std::size_t sign = s.starts_with("+") ? 1 : 0;
+    return sign + (s.substr(sign).starts_with("infinity") ? 8 : 3);
+  }
+  if (s.starts_with("-inf")) {
+    value = -std::numeric_limits<double>::infinity();
+    return s.substr(1).starts_with("infinity") ? 9 : 4;
+  }
+  const char* first = s.starts_with('+') ? s.data() + 1 : s.data();
+  const auto [end, ec] = std::from_chars(first, s.data() + s.size(), value);
+  return ec == std::errc() ? static_cast<std::size_t>(end - s.data()) : 0;
+}
+
 SplitQuantity split_quantity(std::string_view text) {
   const std::string_view s = trim(text);
   if (s.empty()) throw UnitError("an empty string is not a quantity");
   double value = 0.0;
-  std::size_t used = 0;
-  if (s.starts_with("inf") || s.starts_with("+inf")) {
-    value = std::numeric_limits<double>::infinity();
-    used = s.starts_with("+") ? 1 : 0;
-    used += s.substr(used).starts_with("infinity") ? 8 : 3;
-  } else if (s.starts_with("-inf")) {
-    value = -std::numeric_limits<double>::infinity();
-    used = s.substr(1).starts_with("infinity") ? 9 : 4;
-  } else {
-    const char* begin = s.data();
-    const char* first = (s.front() == '+') ? begin + 1 : begin;
-    auto [end, ec] = std::from_chars(first, s.data() + s.size(), value);
-    if (ec != std::errc())
-      throw UnitError("\"" + std::string(text) + "\" does not start with a number");
-    used = static_cast<std::size_t>(end - begin);
-  }
+  const std::size_t used = number_length(s, value);
+  if (used == 0) throw UnitError("\"" + std::string(text) + "\" does not start with a number");
   const std::string_view unit = trim(s.substr(used));
   const auto [scale, dim] = parse_unit(unit, text);
   return {{value * scale, dim}, !unit.empty()};
@@ -150,6 +152,13 @@ Dimension parse_dimension(std::string_view unit) {
 }
 
 Quantity parse_quantity(std::string_view text) { return split_quantity(text).quantity; }
+
+WrittenQuantity split_written_quantity(std::string_view text) {
+  const std::string_view s = trim(text);
+  double value = 0.0;
+  const std::size_t used = number_length(s, value);
+  return {std::string(s.substr(0, used)), std::string(trim(s.substr(used)))};
+}
 
 std::string describe_dimension(const Dimension& d) {
   struct Named { Dimension dim; const char* name; };

@@ -1,5 +1,6 @@
 #include "mesh_topology.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -8,13 +9,22 @@ namespace haptic::plugins::bullet {
 
 namespace {
 
-struct CellHash {
-  std::size_t operator()(const std::array<std::int64_t, 3>& k) const noexcept {
+// FNV-1a over three 64-bit words: a grid cell, or a position's bits.
+struct TripleHash {
+  template <class Word>
+  std::size_t operator()(const std::array<Word, 3>& k) const noexcept {
     std::uint64_t h = 1469598103934665603ull;
-    for (std::int64_t v : k) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
+    for (Word v : k) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
     return std::size_t(h);
   }
 };
+
+// Bit patterns of a position's coordinates: the key of an exact repeat.
+using PositionBits = std::array<std::uint64_t, 3>;
+
+PositionBits bits_of(const Eigen::Vector3d& p) {
+  return {std::bit_cast<std::uint64_t>(p.x()), std::bit_cast<std::uint64_t>(p.y()), std::bit_cast<std::uint64_t>(p.z())};
+}
 
 struct EdgeHash {
   std::size_t operator()(std::uint64_t k) const noexcept { return std::size_t(k * 0x9E3779B97F4A7C15ull); }
@@ -32,8 +42,13 @@ MeshTopology build_topology(const std::vector<std::array<Eigen::Vector3d, 3>>& c
   topo.tri_vertices.resize(n);
   topo.tri_edges.resize(n);
   // Weld: a grid of cells of size weld_tol; a corner joins a vertex within
-  // weld_tol in its own or a neighbouring cell.
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> cells;
+  // weld_tol in its own or a neighbouring cell. No two vertices lie within
+  // weld_tol of each other (the later one would have joined the earlier), so
+  // a corner at exactly a vertex's position has that vertex as its only
+  // candidate: one lookup for the corners an indexed mesh repeats, instead of
+  // up to 27 cells.
+  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, TripleHash> cells;
+  std::unordered_map<PositionBits, int, TripleHash> at_vertex;
   std::vector<Eigen::Vector3d> positions;
   auto cell_of = [&](const Eigen::Vector3d& p) {
     return std::array<std::int64_t, 3>{std::int64_t(std::floor(p.x() / weld_tol)),
@@ -43,6 +58,10 @@ MeshTopology build_topology(const std::vector<std::array<Eigen::Vector3d, 3>>& c
   for (std::size_t t = 0; t < n; ++t)
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d& p = corners[t][std::size_t(k)];
+      if (const auto exact = at_vertex.find(bits_of(p)); exact != at_vertex.end()) {
+        topo.tri_vertices[t][std::size_t(k)] = exact->second;
+        continue;
+      }
       const auto c = cell_of(p);
       int found = -1;
       for (int dx = -1; dx <= 1 && found < 0; ++dx)
@@ -60,6 +79,7 @@ MeshTopology build_topology(const std::vector<std::array<Eigen::Vector3d, 3>>& c
         found = int(positions.size());
         positions.push_back(p);
         cells[c].push_back(found);
+        at_vertex.emplace(bits_of(p), found);
       }
       topo.tri_vertices[t][std::size_t(k)] = found;
     }

@@ -12,7 +12,7 @@
 using namespace haptic::bench;
 namespace fs = std::filesystem;
 
-TEST_CASE("favourable scenes: each makes its claim hold", "[claims][search]") {
+TEST_CASE("favourable scenes: each makes its claim hold", "[claims][search][long]") {
   const fs::path dir = haptic::test::source_dir() / "scenes/paper/favourable";
   std::size_t scenes = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {

@@ -45,6 +45,12 @@ TEST_CASE("the matrix is scene x stiffness x stabilizer x seed, sliced round rob
   REQUIRE(k.size() == 3);
   CHECK(k[1] == Approx(3500.0));
   CHECK(std::isnan(parse_stiffness_list("scene")[0]));
+  // "scene" last: the unit written once is on the last number.
+  const auto with_scene = parse_stiffness_list("1,5 N/mm,scene");
+  REQUIRE(with_scene.size() == 3);
+  CHECK(with_scene[0] == Approx(1000.0));
+  CHECK(with_scene[1] == Approx(5000.0));
+  CHECK(std::isnan(with_scene[2]));
   CHECK(parse_stiffness_list("1000,2000 N/m")[1] == 2000.0);
   CHECK_THROWS_AS(parse_stiffness_list("1000,2000"), haptic::Error);  // bare, they would silently be N/m
   CHECK_THROWS_AS(parse_stiffness_list("1,2 mm"), haptic::Error);

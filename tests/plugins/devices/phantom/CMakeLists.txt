@@ -1,6 +1,5 @@
-# The stand-in libHD.so: the project's own code, no OpenHaptics needed.
-set(_standin_sources standin_hd/standin_device.cpp standin_hd/standin_api.cpp
-                     standin_hd/standin_hooks.cpp)
+# The stand-in libHD.so: the project's own code, no OpenHaptics needed. Its
+# variants below differ in one source file each; the others compile once.
 # It can be backed by a haptic::Device (the simulated device): it calls its
 # virtual functions only, so it needs the engine's headers, not the library.
 function(haptic_standin_target target)
@@ -8,13 +7,18 @@ function(haptic_standin_target target)
     ${PROJECT_SOURCE_DIR}/engine/include)
   target_link_libraries(${target} PRIVATE pthread Eigen3::Eigen Boost::headers)
 endfunction()
-add_library(haptic_standin_hd SHARED ${_standin_sources})
+foreach(_part device api hooks)
+  add_library(haptic_standin_hd_${_part} OBJECT standin_hd/standin_${_part}.cpp)
+  haptic_standin_target(haptic_standin_hd_${_part})
+  set(_standin_${_part} $<TARGET_OBJECTS:haptic_standin_hd_${_part}>)
+endforeach()
+add_library(haptic_standin_hd SHARED ${_standin_device} ${_standin_api} ${_standin_hooks})
 haptic_standin_target(haptic_standin_hd)
 set_target_properties(haptic_standin_hd PROPERTIES OUTPUT_NAME HD
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin")
 
 # The same without hdUpdateCalibration: the plugin must name the missing symbol.
-add_library(haptic_standin_hd_broken SHARED ${_standin_sources})
+add_library(haptic_standin_hd_broken SHARED standin_hd/standin_api.cpp ${_standin_device} ${_standin_hooks})
 target_compile_definitions(haptic_standin_hd_broken PRIVATE STANDIN_OMIT_UPDATE_CALIBRATION)
 haptic_standin_target(haptic_standin_hd_broken)
 set_target_properties(haptic_standin_hd_broken PROPERTIES OUTPUT_NAME HD
@@ -25,7 +29,7 @@ set_target_properties(haptic_standin_hd_broken PROPERTIES OUTPUT_NAME HD
 add_library(haptic_standin_phantomio SHARED standin_hd/standin_phantomio.cpp)
 set_target_properties(haptic_standin_phantomio PROPERTIES OUTPUT_NAME PhantomIOLib42
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/standin_phantomio")
-add_library(haptic_standin_hd_needs_io SHARED ${_standin_sources})
+add_library(haptic_standin_hd_needs_io SHARED standin_hd/standin_hooks.cpp ${_standin_device} ${_standin_api})
 target_compile_definitions(haptic_standin_hd_needs_io PRIVATE STANDIN_NEEDS_PHANTOMIO)
 haptic_standin_target(haptic_standin_hd_needs_io)
 target_link_libraries(haptic_standin_hd_needs_io PRIVATE haptic_standin_phantomio)

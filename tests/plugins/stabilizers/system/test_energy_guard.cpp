@@ -118,7 +118,7 @@ TEST_CASE("literal extended_sfa pumps the constant-push bounce that the guard st
 }
 
 TEST_CASE("the guarded forms give the handle no more than the tank plus the device's in-contact dissipation",
-          "[system][energy_guard]") {
+          "[system][energy_guard][long]") {
   // Five operators of the paper's flat surface, each guarded form, three
   // stiffnesses: at the end of every contact the energy given to the handle
   // so far is at most the capacity plus what b_m and friction dissipated

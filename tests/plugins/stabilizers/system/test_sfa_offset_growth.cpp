@@ -198,7 +198,7 @@ StabilizerLog favourable(double k_de, double force_N, const std::vector<double>&
 }  // namespace
 
 TEST_CASE("every_sample: the most favourable hand needs ln(k_de/k_v)/ln(k_p/k_v) in-contact presses",
-          "[system][mechanisms]") {
+          "[system][mechanisms][long]") {
   // The hand presses to F = 1.2 N and eases off each time to just above the
   // offset (two counts inside the original boundary: closer, and a count of
   // quantization could end the contact). A press from e_lo rises along k_p,

@@ -40,7 +40,7 @@ Population over_operators(const std::string& label, double stiffness, int operat
 }  // namespace
 
 TEST_CASE("tdpa's window velocity cuts the felt vibration at 5 N/mm over operators",
-          "[system][tdpa]") {
+          "[system][tdpa][long]") {
   const int n = 8;
   const Population plain = over_operators("tdpa", 5000.0, n);
   const Population window = over_operators("tdpa_window", 5000.0, n);
