@@ -14,7 +14,7 @@ node_packages=""; command -v npm >/dev/null || node_packages="nodejs npm"
 $SUDO apt-get install -y -qq --no-install-recommends \
   cmake make g++ pkg-config ccache \
   libbullet-dev libeigen3-dev libboost-dev libboost-filesystem-dev \
-  nlohmann-json3-dev catch2 libcli11-dev libtinyobjloader-dev gnuplot-nox parallel \
+  nlohmann-json3-dev catch2 libcli11-dev libtinyobjloader-dev gnuplot-nox parallel slurm-wlm munge \
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pandas \
   chromium $node_packages
 launcher=""; command -v ccache >/dev/null && launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"

@@ -84,11 +84,11 @@ def brief(args):
     elif sub == "bench" and rest[:1] not in (["merge"], ["validate"], ["labels"]):
         args.extend(["--set", "duration=0.3 s"])
         shrink_int("--operators", 2)
-    elif sub == "zwidth":
+    elif sub == "zwidth" and rest[:1] != ["merge"]:
         option("--duration", "0.3 s")
         option("--operators", "2")
         option("--steps", "1")
-    elif sub == "map":
+    elif sub == "map" and rest[:1] != ["merge"]:
         option("--duration", "0.3 s")
         for axis in ("--x", "--y"):
             if axis in args:

@@ -104,7 +104,7 @@ void setup(CLI::App& app) {
     prepare_output_file(o->merge_out, "bench merge");
     std::vector<nlohmann::json> reports;
     for (const auto& f : o->merge_in) reports.push_back(bench::read_json_file(f));
-    const nlohmann::json merged = bench::merge_reports(reports);
+    const nlohmann::json merged = bench::merge_reports(reports, o->merge_in);
     write_json(o->merge_out, merged);
     std::fputs(bench::report_table(merged).c_str(), stdout);
     std::printf("merged %zu runs from %zu slices into %s\n", merged["runs"].size(), reports.size(),

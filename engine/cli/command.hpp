@@ -63,6 +63,15 @@ const std::string& choice_option(const std::string& value, const std::vector<std
 void prepare_output_file(const std::string& path, const std::string& option);
 void prepare_output_dir(const std::string& path, const std::string& option);
 
+// `COMMAND merge OUT IN...` under `command`: reads the slice files of
+// --shard I/N, joins them with `merge` (which names a file it refuses),
+// writes OUT and says how many of `items_key` ("cells") it holds. `what`
+// ("Z-width run") words the help. The command's callback returns when the
+// subcommand was parsed().
+using SliceMerge = nlohmann::json (*)(const std::vector<nlohmann::json>& slices, const std::vector<std::string>& files);
+CLI::App* add_merge_subcommand(CLI::App& command, SliceMerge merge, const std::string& items_key,
+                               const std::string& what);
+
 // Exit with `code` after a message was printed.
 [[noreturn]] void exit_with(int code);
 

@@ -47,15 +47,18 @@ void setup(CLI::App& app) {
     std::string x, y, stabilizers, json, plots, duration, plot_format = "png";
     int jobs = 0;
     bool no_progress = false;
+    std::string shard;
   };
   auto o = std::make_shared<Options>();
   add_scene_options(*cmd, o->scene);
+  // `map merge` takes no scene and no axes; the map checks that it has them.
+  cmd->get_option("scene")->required(false);
   cmd->add_option("--x", o->x,
-                  "Horizontal axis: PATH=LO:HI[:N] with the unit, e.g. \"operator.grip_damping=0.1:5:8 N*s/m\"")
-      ->required();
+                  "Horizontal axis: PATH=LO:HI[:N] with the unit, e.g. \"operator.grip_damping=0.1:5:8 N*s/m\" "
+                  "(required)");
   cmd->add_option("--y", o->y,
-                  "Vertical axis: PATH=LO:HI[:N] with the unit, e.g. \"objects.0.material.stiffness=0.5:20 N/mm\"")
-      ->required();
+                  "Vertical axis: PATH=LO:HI[:N] with the unit, e.g. \"objects.0.material.stiffness=0.5:20 N/mm\" "
+                  "(required)");
   cmd->add_option("--stabilizers", o->stabilizers, "Comma-separated stabilizers (default: the scene's _bench list)");
   cmd->add_option("--duration", o->duration, "Time simulated per point, with its unit: \"4 s\" (default: the scene's)")
       ->type_name("TIME");
@@ -63,8 +66,19 @@ void setup(CLI::App& app) {
   cmd->add_option("--plots", o->plots, "Draw a heat map per stabilizer into this directory")->type_name("DIR");
   cmd->add_option("--plot-format", o->plot_format, "png (default), svg, or png,svg")->type_name("FORMAT");
   cmd->add_option("--jobs,-j", o->jobs, "Parallel points (default: the number of cores)");
+  cmd->add_option("--shard", o->shard,
+                  "Run only slice I of N of the grid rows (a row: one stabilizer at one y; 1 <= I <= N); join "
+                  "slices with `map merge`")
+      ->type_name("I/N");
   cmd->add_flag("--no-progress", o->no_progress, "No progress bar");
-  cmd->callback([o] {
+
+  auto* merge = add_merge_subcommand(*cmd, &bench::merge_maps, "points", "map");
+
+  cmd->callback([o, merge] {
+    if (merge->parsed()) return;
+    if (o->scene.scene.empty()) throw Error("map: give a scene file (or `map merge OUT IN...`)");
+    if (o->x.empty() || o->y.empty()) throw Error(std::string("map: ") + (o->x.empty() ? "--x" : "--y") +
+                                                  " is required: PATH=LO:HI[:N] with the unit");
     if (o->scene.operator_sample != 0) throw Error("map: --operator-sample is not used here; map over operator.* paths");
     prepare_output_file(o->json, "--json");
     const auto formats = bench::plot_formats(o->plot_format, "--plot-format");
@@ -89,6 +103,7 @@ void setup(CLI::App& app) {
     m.duration_s = o->duration.empty() ? 0.0 : quantity_option(o->duration, "s", "--duration");
     m.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     m.progress = !o->no_progress;
+    if (!o->shard.empty()) m.shard = bench::parse_shard(o->shard);
     const nlohmann::json grid = bench::stability_map(o->scene.scene, x, y, reg, m);
     // A text map per stabilizer: rows from the largest y down, one letter per point.
     // Values in the units the axes were written in.
@@ -98,13 +113,13 @@ void setup(CLI::App& app) {
       std::printf("%s (x: %s, y: %s; . stable, b bouncing, g growing, l limit cycle, c force chatter, f fault, "
                   "e error)\n", stab.c_str(), label(x).c_str(), label(y).c_str());
       for (std::size_t j = y.values.size(); j-- > 0;) {
-        std::printf("  %10.4g  ", y.values[j] / ys);
+        std::string row;  // empty for a row of another slice
         for (const auto& p : grid["points"])
           if (p["stabilizer"] == stab && p["y"].get<double>() == y.values[j]) {
             const std::string k = p.contains("error") ? "e" : p.value("instability", std::string("?"));
-            std::printf("%c", k == "none" ? '.' : k == "limit_cycle" ? 'l' : k == "force_chatter" ? 'c' : k[0]);
+            row += k == "none" ? '.' : k == "limit_cycle" ? 'l' : k == "force_chatter" ? 'c' : k[0];
           }
-        std::printf("\n");
+        if (!row.empty()) std::printf("  %10.4g  %s\n", y.values[j] / ys, row.c_str());
       }
       std::printf("  %10s  x from %.4g to %.4g\n", "", x.values.front() / xs, x.values.back() / xs);
     }

@@ -31,9 +31,12 @@ void setup(CLI::App& app) {
     int operators = 20, steps = 8, jobs = 0;
     double fraction = 0.95;
     bool no_progress = false;
+    std::string shard;
   };
   auto o = std::make_shared<Options>();
   add_scene_options(*cmd, o->scene);
+  // `zwidth merge` takes no scene; the search checks that it has one.
+  cmd->get_option("scene")->required(false);
   cmd->add_option("--stabilizers", o->stabilizers, "Comma-separated stabilizers (default: the scene's _bench list)");
   cmd->add_option("--devices", o->devices,
                   "Comma-separated device profiles (default: the scene's), e.g. phantom_premium_1_5,phantom_omni");
@@ -53,8 +56,17 @@ void setup(CLI::App& app) {
   cmd->add_option("--json", o->json, "Write the result (SI units) to this file")->type_name("FILE");
   cmd->add_option("--plots", o->plots, "Draw figures into this directory")->type_name("DIR");
   cmd->add_option("--plot-format", o->plot_format, "png (default), svg, or png,svg")->type_name("FORMAT");
+  cmd->add_option("--shard", o->shard,
+                  "Search only slice I of N of the (profile, stabilizer) pairs (1 <= I <= N); join slices with "
+                  "`zwidth merge`")
+      ->type_name("I/N");
   cmd->add_flag("--no-progress", o->no_progress, "No progress bar");
-  cmd->callback([o] {
+
+  auto* merge = add_merge_subcommand(*cmd, &bench::merge_zwidth, "cells", "Z-width run");
+
+  cmd->callback([o, merge] {
+    if (merge->parsed()) return;
+    if (o->scene.scene.empty()) throw Error("zwidth: give a scene file (or `zwidth merge OUT IN...`)");
     prepare_output_file(o->json, "--json");
     const auto formats = bench::plot_formats(o->plot_format, "--plot-format");
     prepare_output_dir(o->plots, "--plots");
@@ -86,9 +98,10 @@ void setup(CLI::App& app) {
     z.overrides = o->scene.overrides;
     z.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     z.progress = !o->no_progress;
+    if (!o->shard.empty()) z.shard = bench::parse_shard(o->shard);
     const auto cells = bench::zwidth(o->scene.scene, reg, z);
     std::fputs(bench::zwidth_table(cells).c_str(), stdout);
-    if (!o->json.empty()) std::ofstream(o->json) << bench::zwidth_json(cells, z).dump(2) << "\n";
+    if (!o->json.empty()) std::ofstream(o->json) << bench::zwidth_json(cells, z, o->scene.scene).dump(2) << "\n";
     if (!o->plots.empty()) {
       const auto files = bench::zwidth_plots(cells, o->plots, z, formats);
       std::printf("plots: %zu figure(s) in %s\n", files.size(), o->plots.c_str());

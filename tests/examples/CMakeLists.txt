@@ -22,3 +22,13 @@ if(GNU_PARALLEL)
 else()
   message(STATUS "GNU parallel not found: the sharding recipe's test is not built (setup.sh installs it)")
 endif()
+
+# The Slurm recipe (docs/scaling.md, "Slurm") on a one-node cluster that the
+# script starts and stops itself; setup.sh installs slurm-wlm and munge. It
+# skips (77) when the cluster cannot start, saying why. Label "cluster": the
+# sanitizer stage leaves it out (a shell script and the daemons, no new code).
+add_test(NAME examples.bench_array_on_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_check.sh $<TARGET_FILE:haptic> ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/tests/slurm_array)
+set_tests_properties(examples.bench_array_on_slurm PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 240
+  ENVIRONMENT "HAPTIC_PLUGIN_PATH=;OPERATORS=2;ARRAY_SIZE=3")

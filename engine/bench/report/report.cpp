@@ -10,6 +10,7 @@
 #include "haptic/bench/runner/cell_statistics.hpp"
 #include "haptic/bench/metrics/least_squares.hpp"
 #include "haptic/bench/report/record_units.hpp"
+#include "haptic/bench/report/slice_merge.hpp"
 #include "haptic/bench/report/table.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/scene.hpp"
@@ -24,35 +25,22 @@ nlohmann::json make_report(const std::vector<SceneMatrix>& matrix, std::size_t r
   return {{"bench", bench}, {"units", run_record_units()}, {"cells", cells(all)}, {"runs", std::move(all)}};
 }
 
-nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports) {
+nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports, const std::vector<std::string>& files) {
   if (reports.empty()) throw Error("merge: no input reports");
+  std::vector<SliceFile> slices;
+  for (std::size_t r = 0; r < reports.size(); ++r) {
+    SliceFile s;
+    s.file = r < files.size() ? files[r] : "input " + std::to_string(r + 1);
+    s.request = {{"matrix", reports[r]["bench"]["matrix"]}, {"runs_total", reports[r]["bench"]["runs_total"]}};
+    for (const auto& run : reports[r]["runs"]) {
+      s.positions.push_back(run["run_index"].get<std::size_t>());
+      s.items.push_back(run);
+    }
+    slices.push_back(std::move(s));
+  }
   const nlohmann::json& matrix = reports[0]["bench"]["matrix"];
   const std::size_t total = reports[0]["bench"]["runs_total"].get<std::size_t>();
-  std::map<std::size_t, nlohmann::json> runs;
-  for (std::size_t r = 0; r < reports.size(); ++r) {
-    if (reports[r]["bench"]["matrix"] != matrix || reports[r]["bench"]["runs_total"] != total)
-      throw Error("merge: input " + std::to_string(r + 1) +
-                  " comes from another benchmark matrix (scene, stabilizers, stiffness, seeds or overrides differ)");
-    for (const auto& run : reports[r]["runs"]) {
-      const auto index = run["run_index"].get<std::size_t>();
-      if (!runs.emplace(index, run).second)
-        throw Error("merge: run " + std::to_string(index) + " appears in more than one input");
-    }
-  }
-  if (runs.size() != total) {
-    std::string missing;
-    int shown = 0;
-    for (std::size_t i = 0; i < total && shown < 10; ++i)
-      if (!runs.count(i)) {
-        missing += (missing.empty() ? "" : ", ") + std::to_string(i);
-        ++shown;
-      }
-    throw Error("merge: " + std::to_string(total - runs.size()) + " of " + std::to_string(total) +
-                " runs are missing (run_index " + missing + (total - runs.size() > 10 ? ", ..." : "") +
-                "); give every slice");
-  }
-  nlohmann::json ordered = nlohmann::json::array();
-  for (auto& [i, run] : runs) ordered.push_back(run);
+  nlohmann::json ordered = join_slices(slices, total, "merge", "run", "benchmark matrix");
   return {{"bench", {{"matrix", matrix}, {"runs_total", total}}}, {"units", run_record_units()},
           {"cells", cells(ordered)}, {"runs", ordered}};
 }

@@ -42,10 +42,14 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+bool in_shard(std::size_t index, const Shard& shard) {
+  return static_cast<int>(index % static_cast<std::size_t>(shard.count)) == shard.index - 1;
+}
+
 std::vector<RunSpec> slice(const std::vector<RunSpec>& runs, const Shard& shard) {
   std::vector<RunSpec> out;
   for (const auto& r : runs)
-    if (static_cast<int>(r.index % static_cast<std::size_t>(shard.count)) == shard.index - 1) out.push_back(r);
+    if (in_shard(r.index, shard)) out.push_back(r);
   return out;
 }
 

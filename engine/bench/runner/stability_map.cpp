@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "haptic/bench/runner/bench_runner.hpp"
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/report/plots.hpp"
 #include "haptic/bench/report/progress_bar.hpp"
+#include "haptic/bench/report/slice_merge.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 
@@ -92,21 +94,27 @@ nlohmann::json stability_map(const std::filesystem::path& file, const MapAxis& x
                              PluginRegistry& registry, const MapOptions& o) {
   SharedRegistry shared{registry, {}};
   struct Point {
-    std::size_t stabilizer, ix, iy;
+    std::size_t stabilizer, ix, iy, index;  // index: in the whole grid
   };
   std::vector<Point> points;
+  std::vector<bool> row_needed(y.values.size(), false);
   for (std::size_t s = 0; s < o.stabilizers.size(); ++s)
     for (std::size_t j = 0; j < y.values.size(); ++j)
-      for (std::size_t i = 0; i < x.values.size(); ++i) points.push_back({s, i, j});
-  // Every grid point's scene is loaded up front, so that a path the scene
-  // format refuses fails before anything runs, with the loader's message.
-  std::vector<Scene> scenes;
+      if (!o.shard || in_shard(s * y.values.size() + j, *o.shard)) {
+        row_needed[j] = true;
+        for (std::size_t i = 0; i < x.values.size(); ++i)
+          points.push_back({s, i, j, (s * y.values.size() + j) * x.values.size() + i});
+      }
+  // Every grid point's scene (of this slice's rows) is loaded up front, so
+  // that a path the scene format refuses fails before anything runs, with
+  // the loader's message.
+  std::vector<std::optional<Scene>> scenes(y.values.size() * x.values.size());
   for (std::size_t j = 0; j < y.values.size(); ++j)
-    for (std::size_t i = 0; i < x.values.size(); ++i) {
+    for (std::size_t i = 0; i < x.values.size() && row_needed[j]; ++i) {
       auto ov = o.overrides;
       ov.push_back(assignment(x, x.values[i]));
       ov.push_back(assignment(y, y.values[j]));
-      scenes.push_back(load_scene(file, ov));
+      scenes[j * x.values.size() + i] = load_scene(file, ov);
     }
   std::vector<nlohmann::json> out(points.size());
   ProgressBar progress(points.size(), "map", o.progress);
@@ -115,8 +123,8 @@ nlohmann::json stability_map(const std::filesystem::path& file, const MapAxis& x
       const std::string& label = o.stabilizers[p.stabilizer];
       nlohmann::json rec = {{"stabilizer", label}, {"x", x.values[p.ix]}, {"y", y.values[p.iy]}};
       try {
-        const Scene& base = scenes[p.iy * x.values.size() + p.ix];
-        const RunSpec spec{k, 0, label, std::nan(""), 0, 0};
+        const Scene& base = *scenes[p.iy * x.values.size() + p.ix];
+        const RunSpec spec{p.index, 0, label, std::nan(""), 0, 0};
         const RunOutcome r = simulate(scene_for_run(base, spec, o.settings, shared), shared, false, {}, o.duration_s);
         rec["stable"] = r.metrics.stable;
         rec["instability"] = to_string(r.metrics.instability);
@@ -135,13 +143,42 @@ nlohmann::json stability_map(const std::filesystem::path& file, const MapAxis& x
   bool any = false;
   for (const auto& r : out) any = any || !r.contains("error");
   if (!any && !out.empty()) throw Error("map: " + out.front()["error"].get<std::string>());
-  return {{"map",
-           {{"scene", file.generic_string()},
-            {"x", {{"path", x.path}, {"values", x.values}, {"unit", x.unit}}},
-            {"y", {{"path", y.path}, {"values", y.values}, {"unit", y.unit}}},
-            {"stabilizers", o.stabilizers},
-            {"overrides", o.overrides}}},
-          {"points", out}};
+  nlohmann::json request = {{"scene", file.generic_string()},
+                            {"x", {{"path", x.path}, {"values", x.values}, {"unit", x.unit}}},
+                            {"y", {{"path", y.path}, {"values", y.values}, {"unit", y.unit}}},
+                            {"stabilizers", o.stabilizers},
+                            {"overrides", o.overrides},
+                            {"duration", o.duration_s > 0 ? nlohmann::json(o.duration_s) : nlohmann::json("scene")}};
+  if (o.shard) request["shard"] = std::to_string(o.shard->index) + "/" + std::to_string(o.shard->count);
+  return {{"map", request}, {"points", out}};
+}
+
+nlohmann::json merge_maps(const std::vector<nlohmann::json>& slices, const std::vector<std::string>& files) {
+  // Points are stabilizer-major, then y, then x; a unit is a row (one stabilizer at one y).
+  const auto layout = [](const nlohmann::json& request) {
+    const auto list = [](const nlohmann::json& where, const char* key, const char* name) -> const nlohmann::json& {
+      if (!where.is_object() || !where.contains(key) || !where[key].is_array())
+        throw Error(std::string("no ") + name + " list");
+      return where[key];
+    };
+    static const nlohmann::json no_axis;
+    const nlohmann::json& stabilizers = list(request, "stabilizers", "map.stabilizers");
+    const nlohmann::json& xs = list(request.contains("x") ? request["x"] : no_axis, "values", "map.x.values");
+    const nlohmann::json& ys = list(request.contains("y") ? request["y"] : no_axis, "values", "map.y.values");
+    SliceLayout l;
+    l.units = stabilizers.size() * ys.size();
+    l.per_unit = xs.size();
+    l.misplaced = [&stabilizers, &xs, &ys](std::size_t at, const nlohmann::json& point) {
+      const nlohmann::json& stabilizer = stabilizers[at / (xs.size() * ys.size())];
+      const nlohmann::json& x = xs[at % xs.size()];
+      const nlohmann::json& y = ys[(at / xs.size()) % ys.size()];
+      const bool fits = point.is_object() && point.value("stabilizer", nlohmann::json()) == stabilizer &&
+                        point.value("x", nlohmann::json()) == x && point.value("y", nlohmann::json()) == y;
+      return fits ? std::string() : "the " + stabilizer.dump() + " point at x = " + x.dump() + ", y = " + y.dump();
+    };
+    return l;
+  };
+  return merge_slice_files(slices, files, {"map merge", "map", "points", "point", "map request"}, layout);
 }
 
 std::vector<std::filesystem::path> map_plots(const nlohmann::json& map, const std::filesystem::path& dir,

@@ -15,7 +15,9 @@
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/report/plots.hpp"
 #include "haptic/bench/report/progress_bar.hpp"
+#include "haptic/bench/report/slice_merge.hpp"
 #include "haptic/bench/report/table.hpp"
+#include "haptic/errors.hpp"
 #include "haptic/units.hpp"
 
 namespace haptic::bench {
@@ -31,8 +33,9 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
   };
   std::vector<Task> tasks;
   for (std::size_t d = 0; d < devices.size(); ++d)
-    for (const auto& s : o.stabilizers)
-      for (double b : o.damping) tasks.push_back({d, s, b});
+    for (std::size_t s = 0; s < o.stabilizers.size(); ++s)
+      if (!o.shard || in_shard(d * o.stabilizers.size() + s, *o.shard))
+        for (double b : o.damping) tasks.push_back({d, o.stabilizers[s], b});
   std::vector<Scene> bases;
   for (const auto& d : devices) {
     auto ov = o.overrides;
@@ -122,7 +125,8 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
 }
 
 
-nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& o) {
+nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& o,
+                           const std::filesystem::path& scene) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& c : cells)
     list.push_back({{"device", c.device},
@@ -135,12 +139,43 @@ nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOpt
                                                       {"iqr", {number_or_null(c.displayed_q1_N_per_m), number_or_null(c.displayed_q3_N_per_m)}}}},
                     {"runs", c.runs},
                     {"unstable_reason", c.note}});
-  return {{"zwidth", {{"operators", o.operators},
-                      {"min_stable_fraction", o.min_stable_fraction},
-                      {"k_min", o.k_min_N_per_m},
-                      {"k_max", o.k_max_N_per_m},
-                      {"steps", o.steps}}},
-          {"cells", list}};
+  // The request, so that a merge can tell slices of one run from another's.
+  nlohmann::json request = {{"scene", scene.generic_string()},
+                            {"stabilizers", o.stabilizers},
+                            {"devices", o.devices},
+                            {"damping", o.damping},
+                            {"duration", o.duration_s > 0 ? nlohmann::json(o.duration_s) : nlohmann::json("scene")},
+                            {"overrides", o.overrides},
+                            {"operators", o.operators},
+                            {"min_stable_fraction", o.min_stable_fraction},
+                            {"k_min", o.k_min_N_per_m},
+                            {"k_max", o.k_max_N_per_m},
+                            {"steps", o.steps}};
+  if (o.shard) request["shard"] = std::to_string(o.shard->index) + "/" + std::to_string(o.shard->count);
+  return {{"zwidth", request}, {"cells", list}};
+}
+
+nlohmann::json merge_zwidth(const std::vector<nlohmann::json>& slices, const std::vector<std::string>& files) {
+  // Cells are profile-major, then stabilizer, then B; a unit is a (profile, stabilizer) pair.
+  const auto layout = [](const nlohmann::json& request) {
+    const auto list = [&](const char* key) -> const nlohmann::json& {
+      if (!request.contains(key) || !request[key].is_array()) throw Error(std::string("no zwidth.") + key + " list");
+      return request[key];
+    };
+    const nlohmann::json &stabilizers = list("stabilizers"), &damping = list("damping");
+    SliceLayout l;
+    l.units = std::max<std::size_t>(1, list("devices").size()) * stabilizers.size();
+    l.per_unit = damping.size();
+    l.misplaced = [&stabilizers, &damping](std::size_t at, const nlohmann::json& cell) {
+      const nlohmann::json& stabilizer = stabilizers[(at / damping.size()) % stabilizers.size()];
+      const nlohmann::json& b = damping[at % damping.size()];
+      const bool fits = cell.is_object() && cell.value("stabilizer", nlohmann::json()) == stabilizer &&
+                        cell.value("virtual_damping", nlohmann::json()) == b;
+      return fits ? std::string() : "the " + stabilizer.dump() + " at B = " + b.dump() + " N*s/m";
+    };
+    return l;
+  };
+  return merge_slice_files(slices, files, {"zwidth merge", "zwidth", "cells", "cell", "Z-width request"}, layout);
 }
 
 std::string zwidth_table(const std::vector<ZWidthCell>& cells) {

@@ -4,7 +4,7 @@ haptic_add_test(NAME test_bench
           verdicts/test_stability.cpp verdicts/test_verdict_validation.cpp verdicts/test_claims.cpp
           runner/test_runner.cpp runner/test_population.cpp runner/test_zwidth.cpp runner/test_stability_map.cpp
           runner/test_claim_search.cpp runner/test_favourable_scenes.cpp
-          report/test_paper_report.cpp report/test_decimate.cpp
+          report/test_paper_report.cpp report/test_decimate.cpp report/test_slice_merge.cpp
           perf/test_soak.cpp
   LIBRARIES haptic::bench
   PLUGINS ALL)

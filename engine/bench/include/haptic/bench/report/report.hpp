@@ -16,9 +16,10 @@ namespace haptic::bench {
 nlohmann::json make_report(const std::vector<SceneMatrix>& matrix, std::size_t runs_total,
                            std::vector<nlohmann::json> runs, std::optional<Shard> shard = std::nullopt);
 
-// Combines slices of one matrix. Throws Error when the slices come from
-// different matrices, a run appears twice, or runs are missing.
-nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports);
+// Combines slices of one matrix (slice_merge.hpp). Throws Error naming the
+// file (`files[i]`, else "input i") when the slices come from different
+// matrices, a run appears twice, or runs are missing.
+nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports, const std::vector<std::string>& files = {});
 
 // One table per scene: a row per stiffness and stabilizer (seeds combined:
 // "stable" as stable/total, the numbers as medians).

@@ -41,6 +41,9 @@ struct Shard {
   int index = 1, count = 1;
 };
 Shard parse_shard(const std::string& text);
+// Whether item `index` of a whole is in slice I of N: every N-th item
+// starting at I - 1 (bench runs, Z-width (profile, stabilizer) pairs, map rows).
+bool in_shard(std::size_t index, const Shard& shard);
 // Runs of slice I of N: every N-th run starting at I - 1 (round robin keeps
 // the slices balanced when runs of one stabilizer cost alike).
 std::vector<RunSpec> slice(const std::vector<RunSpec>& runs, const Shard& shard);

@@ -4,11 +4,13 @@
 // stabilizer, each grid point judged by the classifier. One figure shows
 // where each controller works.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "haptic/bench/runner/run_matrix.hpp"
 #include "haptic/registry.hpp"
 
 namespace haptic::bench {
@@ -34,13 +36,22 @@ struct MapOptions {
   double duration_s = 0;  // 0 = the scene's
   int jobs = 1;
   bool progress = false;
+  // Slice I of N: only the grid rows r (one stabilizer's points at one y;
+  // r = stabilizer * y points + y index) with in_shard(r).
+  std::optional<Shard> shard;
 };
 
-// {"map": {"scene", "x": {path, values}, "y": {...}, "stabilizers"},
+// {"map": {"scene", "x": {path, values}, "y": {...}, "stabilizers", "overrides", "duration"; "shard" in a slice},
 //  "points": [{"stabilizer", "x", "y", "stable", "instability", "felt_vibration",
 //  "displayed_stiffness", "reason"}...]} in stabilizer, y, x order.
 nlohmann::json stability_map(const std::filesystem::path& scene, const MapAxis& x, const MapAxis& y,
                              PluginRegistry& registry, const MapOptions& options);
+
+// The JSON of `map --shard` slices (files[i] names slices[i] in messages)
+// joined into the unsplit map's JSON, byte for byte (slice_merge.hpp).
+// Throws Error naming the file: another scene, axes or options, a row twice
+// or missing.
+nlohmann::json merge_maps(const std::vector<nlohmann::json>& slices, const std::vector<std::string>& files);
 
 // One heat map per stabilizer, coloured by the instability kind, its axes in
 // the units they were written in, in each of `formats` ("png", "svg").

@@ -8,11 +8,13 @@
 // is the set below K_max(B).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "haptic/bench/runner/run_matrix.hpp"
 #include "haptic/registry.hpp"
 
 namespace haptic::bench {
@@ -30,6 +32,9 @@ struct ZWidthOptions {
   nlohmann::json settings = nlohmann::json::object();
   int jobs = 1;
   bool progress = false;
+  // Slice I of N: only the (profile, stabilizer) pairs p (profile-major,
+  // p = profile * stabilizers + stabilizer) with in_shard(p), every damping B of each.
+  std::optional<Shard> shard;
 };
 
 struct ZWidthCell {
@@ -47,7 +52,13 @@ struct ZWidthCell {
 std::vector<ZWidthCell> zwidth(const std::filesystem::path& scene, PluginRegistry& registry,
                                const ZWidthOptions& options);
 
-nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& options);
+// {"zwidth": {the request: scene, profiles, stabilizers, damping, search; "shard" in a slice}, "cells": [...]}.
+nlohmann::json zwidth_json(const std::vector<ZWidthCell>& cells, const ZWidthOptions& options,
+                           const std::filesystem::path& scene);
+// The JSON of `zwidth --shard` slices (files[i] names slices[i] in messages)
+// joined into the unsplit run's JSON, byte for byte (slice_merge.hpp). Throws
+// Error naming the file: another scene or options, a pair twice or missing.
+nlohmann::json merge_zwidth(const std::vector<nlohmann::json>& slices, const std::vector<std::string>& files);
 std::string zwidth_table(const std::vector<ZWidthCell>& cells);
 // Per device: with one B, a bar per stabilizer (K_max with its bracket, a
 // censored search drawn as a bound: ">= K_max" at the search top, "< K_min"
