@@ -31,7 +31,7 @@ pids=()
 ours() {
   for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && echo "$p"; done
   for p in $(pgrep -x slurmstepd -u "$user"); do
-    tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qxF "SLURM_CONF=$work/slurm.conf" && echo "$p"
+    { tr '\0' '\n' <"/proc/$p/environ"; } 2>/dev/null | grep -qxF "SLURM_CONF=$work/slurm.conf" && echo "$p"
   done
   true
 }
@@ -106,47 +106,50 @@ PartitionName=check Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$work/slurm.conf
 
-# Bounded waits: each condition gets its own deadline.
+# Bounded waits: each condition gets its own deadline, and a wait on a
+# daemon ends when the daemon does.
 wait_for() {
-  local seconds=$1 what=$2
-  shift 2
+  local seconds=$1 what=$2 pid=$3
+  shift 3
   local deadline=$((SECONDS + seconds))
   until "$@" >/dev/null 2>&1; do
     [ $SECONDS -ge $deadline ] && return 1
+    [ "$pid" = - ] || kill -0 "$pid" 2>/dev/null || return 1
     sleep 0.3
   done
   echo "$what after $((SECONDS - deadline + seconds)) s"
 }
-wait_for 15 "munged up" test -S "$work/munge/munge.socket" || skip "munged did not start: $(tail -n 3 "$work/logs/munged.log")"
+# Why a daemon did not come up: the end of its log and of what it printed.
+why() { tail -q -n 3 "$work/logs/$1.log" "$work/logs/$1.out" 2>/dev/null | tr '\n' ' '; }
+wait_for 15 "munged up" "${pids[-1]}" test -S "$work/munge/munge.socket" || skip "munged did not start: $(why munged)"
 
 slurmctld -D -c -f "$work/slurm.conf" >"$work/logs/slurmctld.out" 2>&1 &
 pids+=($!)
-wait_for 30 "slurmctld up" scontrol ping \
-  || skip "slurmctld did not start: $(tail -n 3 "$work/logs/slurmctld.log" 2>/dev/null)"
+wait_for 30 "slurmctld up" "${pids[-1]}" scontrol ping || skip "slurmctld did not start: $(why slurmctld)"
 slurmd -D -f "$work/slurm.conf" -N "$host" >"$work/logs/slurmd.out" 2>&1 &
 pids+=($!)
 node_idle() { [ "$(sinfo -h -n "$host" -o %T)" = idle ]; }
-wait_for 30 "node $host idle" node_idle \
-  || skip "slurmd did not join: $(tail -n 3 "$work/logs/slurmd.log" 2>/dev/null) (node: $(sinfo -h -o %T 2>&1))"
+wait_for 30 "node $host idle" "${pids[-1]}" node_idle \
+  || skip "slurmd did not join: $(why slurmd) (node state: $(sinfo -h -o %T 2>&1))"
 
 # The recipe, as docs/scaling.md submits it, from the source tree; its slices
 # into WORK_DIR. (sbatch --wait polls at up to 32 s; squeue is asked here.)
 mkdir -p "$work/slices"
 cd "$source_dir"
-job=$(sbatch --parsable --array=1-"$array_size" --cpus-per-task="$cpus_per_task" \
+job=$(timeout 60 sbatch --parsable --array=1-"$array_size" --cpus-per-task="$cpus_per_task" \
   --output="$work/slices/slice_%a.log" --export=ALL,HAPTIC="$haptic",OPERATORS="$operators",SLICES="$work/slices" \
   examples/cluster/bench_array.slurm)
 job_done() { [ -z "$(squeue -h -j "$job" -o %i 2>/dev/null)" ] && ! squeue -h -j "$job" 2>&1 | grep -q error; }
-if ! wait_for 600 "job $job done" job_done; then
+if ! wait_for 600 "job $job done" - job_done; then
   echo "FAIL: the array job did not end in 600 s"
   exit 1
 fi
 # Completed jobs stay known to slurmctld for MinJobAge (300 s): every task's state and exit code.
-states=$(scontrol -o show job "$job" | grep -o 'JobState=[A-Z_]* .*ExitCode=[0-9:]*' | sed 's/ .*ExitCode=/ ExitCode=/')
+states=$(timeout 30 scontrol -o show job "$job" | grep -o 'JobState=[A-Z_]* .*ExitCode=[0-9:]*' | sed 's/ .*ExitCode=/ ExitCode=/')
 if [ "$(grep -c 'JobState=COMPLETED ExitCode=0:0' <<<"$states")" -ne "$array_size" ]; then
   echo "FAIL: not every task of the array job completed:"
   echo "$states"
-  tail -n 5 "$work"/slices/*.log
+  tail -n 5 "$work"/slices/*.log 2>/dev/null || true
   exit 1
 fi
 echo "the array job ran $array_size tasks"
