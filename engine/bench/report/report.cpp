@@ -26,13 +26,20 @@ nlohmann::json make_report(const std::vector<SceneMatrix>& matrix, std::size_t r
 }
 
 nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports, const std::vector<std::string>& files) {
-  if (reports.empty()) throw Error("merge: no input reports");
+  if (reports.empty()) throw Error("bench merge: no input reports");
   std::vector<SliceFile> slices;
   for (std::size_t r = 0; r < reports.size(); ++r) {
     SliceFile s;
     s.file = r < files.size() ? files[r] : "input " + std::to_string(r + 1);
-    s.request = {{"matrix", reports[r]["bench"]["matrix"]}, {"runs_total", reports[r]["bench"]["runs_total"]}};
-    for (const auto& run : reports[r]["runs"]) {
+    const nlohmann::json& report = reports[r];
+    if (!report.is_object() || !report.contains("bench") || !report["bench"].is_object() ||
+        !report["bench"].contains("matrix") || !report["bench"].contains("runs_total") ||
+        !report["bench"]["runs_total"].is_number_unsigned() || !report.contains("runs") || !report["runs"].is_array())
+      throw Error("bench merge: " + s.file + ": not the JSON of `haptic bench --json` (no \"bench\" matrix or no \"runs\")");
+    s.request = {{"matrix", report["bench"]["matrix"]}, {"runs_total", report["bench"]["runs_total"]}};
+    for (const auto& run : report["runs"]) {
+      if (!run.is_object() || !run.contains("run_index") || !run["run_index"].is_number_unsigned())
+        throw Error("bench merge: " + s.file + ": a run without its run_index");
       s.positions.push_back(run["run_index"].get<std::size_t>());
       s.items.push_back(run);
     }
@@ -40,7 +47,7 @@ nlohmann::json merge_reports(const std::vector<nlohmann::json>& reports, const s
   }
   const nlohmann::json& matrix = reports[0]["bench"]["matrix"];
   const std::size_t total = reports[0]["bench"]["runs_total"].get<std::size_t>();
-  nlohmann::json ordered = join_slices(slices, total, "merge", "run", "benchmark matrix");
+  nlohmann::json ordered = join_slices(slices, total, "bench merge", "run", "benchmark matrix");
   return {{"bench", {{"matrix", matrix}, {"runs_total", total}}}, {"units", run_record_units()},
           {"cells", cells(ordered)}, {"runs", ordered}};
 }

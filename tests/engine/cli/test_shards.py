@@ -80,9 +80,11 @@ def test_a_merge_that_cannot_be_right_names_the_file(haptic, tmp_path):
     run_ok(haptic, *ZWIDTH[:4], "--stabilizers", "none,damping", *ZWIDTH[6:], "--shard", "2/2", "--json", zwidth_b)
     refused(haptic("zwidth", "merge", out, zwidth_a, zwidth_b),
             f"zwidth merge: {zwidth_b} comes from another Z-width request than {zwidth_a} (stabilizers.1 differs)")
-    # A map given to the Z-width merge, and a slice whose shard was edited.
+    # A file of another kind given to a merge, and a slice whose shard was edited.
     refused(haptic("zwidth", "merge", out, a),
             f'zwidth merge: {a}: not the JSON of `haptic zwidth --json` (no "zwidth" or no "cells")')
+    refused(haptic("bench", "merge", out, zwidth_a),
+            f'bench merge: {zwidth_a}: not the JSON of `haptic bench --json` (no "bench" matrix or no "runs")')
     edited = tmp_path / "edited.json"
     doc = json.loads(a.read_text())
     doc["map"]["shard"] = "3/2"
