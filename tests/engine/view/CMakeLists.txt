@@ -1,5 +1,5 @@
 # Mirrors engine/view: the server and its protocol, the live and log sources.
-haptic_add_test(NAME test_view SOURCES test_view_server.cpp test_log_source.cpp LIBRARIES haptic::view PLUGINS ALL)
+haptic_add_test(NAME test_view SOURCES test_view_server.cpp test_log_source.cpp view_client.cpp LIBRARIES haptic::view PLUGINS ALL)
 
 # The command line refuses what it cannot serve, with its message.
 function(view_cli_message name args expect)

@@ -254,31 +254,12 @@ TEST_CASE("HTTP serves the page, the scene and the latest tick, and nothing else
   CHECK(json::parse(http_get(run.port(), "/api/scene").body)["type"] == "scene");
 
   // Not HTTP at all: a 400, and the server goes on.
-  {
-    haptic::test::asio::io_context ioc;
-    haptic::test::tcp::socket raw(ioc);
-    raw.connect({haptic::test::asio::ip::make_address("127.0.0.1"), run.port()});
-    haptic::test::receive_timeout(raw, 5.0);
-    const std::string garbage = "\x16\x03\x01\x02\x00 not http\r\n\r\n";
-    haptic::test::asio::write(raw, haptic::test::asio::buffer(garbage));
-    char answer[64] = {};
-    boost::system::error_code ec;
-    const std::size_t n = raw.read_some(haptic::test::asio::buffer(answer, sizeof answer - 1), ec);
-    CHECK(std::string(answer, n).rfind("HTTP/1.1 400", 0) == 0);
-  }
+  CHECK(haptic::test::raw_exchange(run.port(), "\x16\x03\x01\x02\x00 not http\r\n\r\n", 63).rfind("HTTP/1.1 400", 0) == 0);
   CHECK(http_get(run.port(), "/api/latest").status == 200);
 
   // Only the view's own page may open the WebSocket, and only by an address.
   auto first_line = [&](const std::string& request) {
-    haptic::test::asio::io_context ioc;
-    haptic::test::tcp::socket raw(ioc);
-    raw.connect({haptic::test::asio::ip::make_address("127.0.0.1"), run.port()});
-    haptic::test::receive_timeout(raw, 5.0);
-    haptic::test::asio::write(raw, haptic::test::asio::buffer(request));
-    char answer[256] = {};
-    boost::system::error_code ec;
-    const std::size_t n = raw.read_some(haptic::test::asio::buffer(answer, sizeof answer - 1), ec);
-    const std::string text(answer, n);
+    const std::string text = haptic::test::raw_exchange(run.port(), request, 255);
     return text.substr(0, text.find('\r'));
   };
   const std::string port = std::to_string(run.port());
