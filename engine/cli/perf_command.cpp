@@ -3,6 +3,7 @@
 //               time of each scene
 //   --servo     real-time period statistics at 1 kHz and 10 kHz
 //   --collision per-tick collision + proxy cost (see docs/collision.md)
+//   --compare   each figure against a saved --json run, as a ratio
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,9 +13,11 @@
 
 #include "command.hpp"
 #include "haptic/bench/perf/collision_cost.hpp"
+#include "haptic/bench/perf/perf_compare.hpp"
 #include "haptic/bench/perf/simulation_speed.hpp"
 #include "haptic/bench/report/table.hpp"
 #include "haptic/bench/perf/tick_cost.hpp"
+#include "haptic/errors.hpp"
 #include "haptic/scene_builder.hpp"
 #include "haptic/simulator.hpp"
 
@@ -32,23 +35,42 @@ struct Options {
   std::string servo_duration = "10 s";
   double servo_duration_s = 10.0;
   std::string json;
+  std::string compare;  // a saved --json run to print each figure against
 };
+
+// The saved run --compare names, checked before anything is measured.
+nlohmann::json load_base(const Options& o) {
+  if (!std::filesystem::is_regular_file(o.compare))
+    throw Error("--compare " + o.compare + ": no such file (save one with `haptic perf --json " + o.compare +
+                "`); nothing was run");
+  const nlohmann::json base = read_json_document(o.compare, "a saved `haptic perf --json` run");
+  std::vector<std::string> scenes;
+  if (!o.collision)
+    for (const auto& path : o.scenes) scenes.push_back(load_scene(path).name);
+  bench::check_perf_base(base, o.collision ? bench::kPerfCollisionKind : bench::kPerfSimulationKind, scenes,
+                         o.servo, o.compare);
+  return base;
+}
 
 nlohmann::json simulation_figures(const Options& o, PluginRegistry& registry) {
   nlohmann::json out = nlohmann::json::array();
-  bench::Table table({"scene", "simulated s", "x real time", "ns/tick", "tick p50 us", "tick p99 us",
-                      "tick max us"});
+  bench::Table table({"scene", "simulated s", "x real time", "ns/tick", "cpu ns/tick", "tick p50 us",
+                      "tick p99 us", "tick max us"});
   for (const auto& path : o.scenes) {
     const Scene scene = load_scene(path);
     const auto speed = bench::measure_simulation_speed(scene, registry);
     const auto cost = bench::measure_tick_cost(scene, registry);
     table.add_row({scene.name, bench::fixed(speed.simulated_s, 1), bench::fixed(speed.x_realtime, 0),
-                   bench::fixed(speed.ns_per_tick, 0), bench::fixed(cost.p50_us, 2),
+                   bench::fixed(speed.ns_per_tick, 0), bench::fixed(speed.cpu_ns_per_tick, 0),
+                   bench::fixed(cost.p50_us, 2),
                    bench::fixed(cost.p99_us, 2), bench::fixed(cost.max_us, 1)});
     out.push_back({{"scene", scene.name},
                    {"sim_speed_x_realtime", speed.x_realtime},
                    {"median_sim_speed_x_realtime", speed.median_x_realtime},
                    {"ns_per_tick", speed.ns_per_tick},
+                   // From the thread's CPU time: what a loaded machine moves least.
+                   {"cpu_x_realtime", speed.cpu_x_realtime},
+                   {"cpu_ns_per_tick", speed.cpu_ns_per_tick},
                    {"tick_compute_us", {{"p50", cost.p50_us}, {"p99", cost.p99_us},
                                         {"p99_9", cost.p99_9_us}, {"max", cost.max_us}}}});
   }
@@ -108,23 +130,32 @@ void setup(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--work-dir", o->work_dir, "Where --collision writes its generated meshes (default build/perf)");
   cmd->add_option("--json", o->json, "Write the figures to this JSON file")->type_name("FILE");
+  cmd->add_option("--compare", o->compare,
+                  "Also print each figure as a ratio against a run saved with --json (same scenes and options)")
+      ->type_name("BASE.json");
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
   cmd->callback([o] {
     o->servo_duration_s = quantity_option(o->servo_duration, "s", "--servo-duration");
     prepare_output_file(o->json, "--json");
+    const nlohmann::json base = o->compare.empty() ? nlohmann::json() : load_base(*o);
     SceneOptions scene_options;
     scene_options.plugin_paths = o->plugin_paths;
     PluginRegistry& registry = cli::registry(scene_options);
     nlohmann::json out = nlohmann::json::object();
     if (o->collision) {
       out = collision_figures(*o, registry);
+      out["kind"] = bench::kPerfCollisionKind;
     } else {
+      out["kind"] = bench::kPerfSimulationKind;
       out["simulation"] = simulation_figures(*o, registry);
       // The headline figure: the flat wall with a hand operator (the last default scene).
       out["sim_speed_x_realtime"] = out["simulation"].back()["sim_speed_x_realtime"];
       if (o->servo) out["servo"] = servo_figures(*o, registry);
     }
     if (!o->json.empty()) std::ofstream(o->json) << out.dump(2) << "\n";
+    if (!o->compare.empty())
+      std::printf("Against %s (now/base; speed-up above 1 is faster)\n%s\n", o->compare.c_str(),
+                  bench::format_comparison(bench::compare_perf(base, out, o->compare)).c_str());
   });
 }
 

@@ -5,7 +5,7 @@ haptic_add_test(NAME test_bench
           runner/test_runner.cpp runner/test_population.cpp runner/test_zwidth.cpp runner/test_stability_map.cpp
           runner/test_claim_search.cpp runner/test_favourable_scenes.cpp
           report/test_paper_report.cpp report/test_decimate.cpp
-          perf/test_soak.cpp
+          perf/test_soak.cpp perf/test_perf_compare.cpp
   LIBRARIES haptic::bench
   PLUGINS ALL)
 target_include_directories(test_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
