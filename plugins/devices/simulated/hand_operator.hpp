@@ -6,6 +6,7 @@
 // grip (F_grip = k_g (x_h - x) + b_g (v_h - v) on the handle). Parameters
 // and their sources: docs/operators.md.
 #include <cstdint>
+#include <limits>
 
 #include "axis_dynamics.hpp"
 #include "gaussian_noise.hpp"
@@ -67,7 +68,56 @@ class HandOperator final : public OperatorModel {
   double sample_t0_ = 0.0;
   Eigen::Vector3d hand_start_ = Eigen::Vector3d::Zero();  // hand position at the piece's start
   Eigen::Vector3d v_previous_ = Eigen::Vector3d::Zero();  // handle velocity at the last piece's start
+  // The noise filter's constants for the sample time noise_dt_s_ (NaN: none yet).
+  double noise_dt_s_ = std::numeric_limits<double>::quiet_NaN();
+  double noise_decay_ = 0.0, noise_input_rms_ = 0.0;
   std::vector<std::string> names_;
 };
+
+// Inline: the simulated device calls these once per substep (its innermost
+// loop), through a HandOperator pointer, so that they inline there.
+inline void HandOperator::step(double t_s, double h_s, const Eigen::Vector3d& x, const Eigen::Vector3d& v) noexcept {
+  // The reference at mid-piece, linear between the sample's ends (its
+  // curvature over one sample is far below a nanometre).
+  x_ref_ = sample_ref_start_ + (t_s + 0.5 * h_s - sample_t0_) * v_ref_;
+  if (p_.rigid) return;
+  // The hand body over the piece, under its arm spring-damper, the grip and
+  // the disturbances. Viscous terms on v_hand are solved exactly; springs
+  // use mid-piece positions and the handle's velocity is extrapolated to
+  // mid-piece from the previous piece, so the coupling is second order in h.
+  if (hand_axis_.step_s() != h_s) hand_axis_.set_step(h_s);
+  const double k = p_.stiffness_N_per_m, b = p_.damping_N_s_per_m;
+  const double kg = p_.grip_stiffness_N_per_m, bg = p_.grip_damping_N_s_per_m;
+  const double half = 0.5 * h_s;
+  hand_start_ = x_hand_;
+  for (int i = 0; i < 3; ++i) {
+    const double v_mid = 1.5 * v[i] - 0.5 * v_previous_[i];
+    const double x_mid = x[i] + half * v[i];
+    const double hand_mid = x_hand_[i] + half * v_hand_[i];
+    const double f = k * (x_ref_[i] - hand_mid) + b * v_ref_[i] - kg * (hand_mid - x_mid) + bg * v_mid +
+                     disturbance_[i];
+    AxisState s{x_hand_[i], v_hand_[i]};
+    hand_axis_.advance_frictionless_step(s, f);
+    x_hand_[i] = s.x_m;
+    v_hand_[i] = s.v_m_per_s;
+  }
+  v_previous_ = v;
+}
+
+inline Eigen::Vector3d HandOperator::held_force(double, double h_s, const Eigen::Vector3d& x,
+                                                const Eigen::Vector3d& v) noexcept {
+  // Springs act on mid-piece positions (x + v h/2): second order in h,
+  // where holding the start value would be first order.
+  const Eigen::Vector3d x_mid = x + (0.5 * h_s) * v;
+  if (p_.rigid) {
+    x_hand_ = x;
+    return p_.stiffness_N_per_m * (x_ref_ - x_mid) + p_.damping_N_s_per_m * v_ref_ + disturbance_;
+  }
+  // The hand has already moved over this piece (step): its mean position and
+  // mean velocity over the piece.
+  const Eigen::Vector3d hand_mid = 0.5 * (hand_start_ + x_hand_);
+  const Eigen::Vector3d hand_velocity = (x_hand_ - hand_start_) / h_s;
+  return p_.grip_stiffness_N_per_m * (hand_mid - x_mid) + p_.grip_damping_N_s_per_m * hand_velocity;
+}
 
 }  // namespace haptic::plugins::simulated

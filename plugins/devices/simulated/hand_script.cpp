@@ -33,6 +33,7 @@ void HandScript::reset(const Eigen::Vector3d& start_m) noexcept {
 }
 
 void HandScript::begin_segment() noexcept {
+  cached_ = false;
   drag_piece_ = 0;
   delta_.setZero();
   duration_ = 0.0;
@@ -175,8 +176,19 @@ void HandScript::advance_to(double t_s) noexcept {
 }
 
 void HandScript::evaluate(double t_s, Eigen::Vector3d& x_m, Eigen::Vector3d& v_m_per_s) noexcept {
+  // Again at the same time and state: advance_to() would do nothing and
+  // local() give the same values.
+  if (cached_ && t_s == cached_t_s_) {
+    x_m = cached_x_;
+    v_m_per_s = cached_v_;
+    return;
+  }
   advance_to(t_s);
   local(t_s - t0_, x_m, v_m_per_s);
+  cached_ = true;
+  cached_t_s_ = t_s;
+  cached_x_ = x_m;
+  cached_v_ = v_m_per_s;
 }
 
 void HandScript::sense(double t_s, const Eigen::Vector3d& force_on_handle_N) noexcept {
@@ -215,6 +227,7 @@ void HandScript::turn_force_cycles(double tau_s, double pressing_N) noexcept {
   if (!turn && !stuck) return;
   travel_ = travel;
   turn_tau_ = tau_s;
+  cached_ = false;
   if (stuck || (heading_ < 0 && ++cycles_done_ >= s.count)) {
     start_ += s.direction * travel_;
     t0_ += tau_s;

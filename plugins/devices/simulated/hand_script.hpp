@@ -78,6 +78,12 @@ class HandScript {
   int heading_ = 1;  // +1 pressing, -1 easing off
   long long cycles_done_ = 0;
   mutable std::size_t drag_piece_ = 0;               // cache for monotonic drag lookups
+  // The last evaluate(): a hand asks for the same time up to three times a
+  // sample (before and after sense(), and as the previous sample's end), and
+  // the answer is the same while the segment state has not changed.
+  bool cached_ = false;  // cleared by every change of the segment state
+  double cached_t_s_ = 0.0;
+  Eigen::Vector3d cached_x_ = Eigen::Vector3d::Zero(), cached_v_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace haptic::plugins::simulated

@@ -29,6 +29,7 @@ SimulatedDevice::SimulatedDevice(const SimulatedDeviceParams& params, std::uniqu
 
 void SimulatedDevice::install_operator(std::unique_ptr<OperatorModel> op) {
   op_ = std::move(op);
+  hand_ = dynamic_cast<HandOperator*>(op_.get());
   coupling_ = op_ ? op_->coupling() : OperatorCoupling{};
   const DeviceInfo& i = params_.info;
   for (auto& a : axes_)
@@ -132,10 +133,12 @@ void SimulatedDevice::advance(double dt_s) noexcept {
   if (n > limit) u *= limit / n;
   applied_ = u;
 
-  if (op_ && op_->prescribes_motion())
+  if (hand_)
+    advance_dynamic(hand_, dt_s);
+  else if (op_ && op_->prescribes_motion())
     advance_prescribed(dt_s);
   else
-    advance_dynamic(dt_s);
+    advance_dynamic(op_.get(), dt_s);
 
   thermal_.update(applied_.norm(), dt_s);
   t_ += dt_s;
@@ -143,7 +146,8 @@ void SimulatedDevice::advance(double dt_s) noexcept {
   sensor_.sample(x_, dt_s);
 }
 
-void SimulatedDevice::advance_dynamic(double dt_s) noexcept {
+template <class Op>
+void SimulatedDevice::advance_dynamic(Op* op, double dt_s) noexcept {
   const int n = params_.substeps;
   const double h = dt_s / n;
   if (axes_[0].step_s() != h)
@@ -151,34 +155,42 @@ void SimulatedDevice::advance_dynamic(double dt_s) noexcept {
   const double b_dev = params_.info.damping_N_s_per_m;
   const double b_op = coupling_.damping_N_s_per_m;
 
-  if (op_) op_->begin_sample(t_, dt_s, x_, v_);
+  // The state in locals over the substeps (stored back once): the same
+  // operations in the same order as on the members.
+  Eigen::Vector3d x = x_, v = v_;
+  const Eigen::Vector3d applied = applied_;
+  EnergyBalance energy = energy_;
+  if (op) op->begin_sample(t_, dt_s, x, v);
   Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
   double t = t_;
   for (int k = 0; k < n; ++k) {
     Eigen::Vector3d held = Eigen::Vector3d::Zero();
-    if (op_) {
-      op_->step(t, h, x_, v_);
-      held = op_->held_force(t, h, x_, v_);
+    if (op) {
+      op->step(t, h, x, v);
+      held = op->held_force(t, h, x, v);
     }
     for (int a = 0; a < dof_; ++a) {
-      AxisState s{x_[a], v_[a]};
-      const AxisStep w = axes_[a].advance(s, applied_[a] + held[a], h);
-      const double dx = s.x_m - x_[a];
-      energy_.actuator_J += applied_[a] * dx;
-      energy_.operator_J += held[a] * dx - b_op * w.v_squared_integral;
-      energy_.damping_J += b_dev * w.v_squared_integral;
-      energy_.friction_J += w.friction_J;
+      AxisState s{x[a], v[a]};
+      const AxisStep w = axes_[a].advance(s, applied[a] + held[a], h);
+      const double dx = s.x_m - x[a];
+      energy.actuator_J += applied[a] * dx;
+      energy.operator_J += held[a] * dx - b_op * w.v_squared_integral;
+      energy.damping_J += b_dev * w.v_squared_integral;
+      energy.friction_J += w.friction_J;
       impulse[a] += held[a] * h - b_op * dx;  // integral of v dt is dx
-      end_stop(a, s, applied_[a] + held[a]);
-      x_[a] = s.x_m;
-      v_[a] = s.v_m_per_s;
+      end_stop(a, s, applied[a] + held[a], energy);
+      x[a] = s.x_m;
+      v[a] = s.v_m_per_s;
     }
     t += h;
   }
+  x_ = x;
+  v_ = v;
+  energy_ = energy;
   operator_force_ = impulse / dt_s;
 }
 
-void SimulatedDevice::end_stop(int axis, AxisState& s, double force_N) noexcept {
+void SimulatedDevice::end_stop(int axis, AxisState& s, double force_N, EnergyBalance& energy) noexcept {
   // A hard, perfectly inelastic end stop at the workspace's face: the handle
   // is put back on it and its outward speed taken. The stop's impulse takes
   // the kinetic energy and the work the forces did past the face, which
@@ -189,9 +201,9 @@ void SimulatedDevice::end_stop(int axis, AxisState& s, double force_N) noexcept 
   const double past = s.x_m - face;
   const double outward_v = (past > 0.0) == (s.v_m_per_s > 0.0) ? s.v_m_per_s : 0.0;
   const double m = axes_[static_cast<std::size_t>(axis)].mass();
-  energy_.actuator_J -= applied_[axis] * past;
-  energy_.operator_J -= (force_N - applied_[axis]) * past;
-  energy_.end_stop_J += 0.5 * m * outward_v * outward_v - force_N * past;
+  energy.actuator_J -= applied_[axis] * past;
+  energy.operator_J -= (force_N - applied_[axis]) * past;
+  energy.end_stop_J += 0.5 * m * outward_v * outward_v - force_N * past;
   s.x_m = face;
   s.v_m_per_s -= outward_v;
   ++end_stop_hits_;

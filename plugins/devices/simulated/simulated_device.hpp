@@ -20,6 +20,7 @@
 
 #include "axis_dynamics.hpp"
 #include "force_delay_line.hpp"
+#include "hand_operator.hpp"
 #include "haptic/device.hpp"
 #include "haptic/simulation.hpp"
 #include "operator_model.hpp"
@@ -94,15 +95,20 @@ class SimulatedDevice final : public Device, public Simulation {
   OperatorModel* operator_model() noexcept { return op_.get(); }
 
  private:
-  void advance_dynamic(double dt_s) noexcept;
+  // The substeps under the operator `op` (may be null): instantiated for the
+  // hand (HandOperator, final), so that its per-substep calls are direct and
+  // inline, and for any other operator through the interface.
+  template <class Op>
+  void advance_dynamic(Op* op, double dt_s) noexcept;
   void advance_prescribed(double dt_s) noexcept;
   // The workspace's end stop on `axis` after a substep that ended at s,
   // with `force_N` (actuator + operator) acting on it.
-  void end_stop(int axis, AxisState& s, double force_N) noexcept;
+  void end_stop(int axis, AxisState& s, double force_N, EnergyBalance& energy) noexcept;
   double kinetic() const noexcept;
 
   SimulatedDeviceParams params_;
   std::unique_ptr<OperatorModel> op_;
+  HandOperator* hand_ = nullptr;  // op_ when it is a hand (the common case), else null
   OperatorCoupling coupling_;
   std::array<AxisDynamics, 3> axes_;
   int dof_ = 3;

@@ -30,6 +30,7 @@ class ThermalLimiter {
  private:
   double peak_ = 0.0, continuous_ = 0.0, tau_ = 1.0, recovery_ = 0.9;
   double theta_ = 0.0;  // N^2
+  double dt_s_ = -1.0, a_ = 0.0;  // the last step and its factor 1 - exp(-dt/tau)
   bool limited_ = false;
   bool enabled_ = false;
 };

@@ -229,3 +229,40 @@ TEST_CASE("operator: the section is validated with paths in messages", "[simulat
   CHECK(fails({{"type", "none"}}) == "no error");
   CHECK(fails(nullptr) == "no error");
 }
+
+TEST_CASE("hand script: the reference asked for again at the same time follows a segment's end",
+          "[simulated][operator][hand]") {
+  // A hand asks for the reference at one time several times a sample; a
+  // press that ends in between must give the hold's reference, not the press's.
+  using haptic::plugins::simulated::HandScript;
+  using haptic::plugins::simulated::ScriptSegment;
+  ScriptSegment press;
+  press.kind = ScriptSegment::Kind::press_force;
+  press.speed_m_per_s = 0.01;
+  press.depth_m = 0.005;
+  press.force_N = 1.0;
+  ScriptSegment hold;
+  hold.kind = ScriptSegment::Kind::hold;
+  hold.duration_s = 1.0;
+  HandScript script({press, hold}, {});
+  script.reset(Vector3d(0.0, 0.01, 0.0));
+  Vector3d x, v;
+  script.evaluate(0.1, x, v);
+  CHECK(x.y() == Approx(0.009));
+  CHECK(v.y() == Approx(-0.01));
+  script.sense(0.1, Vector3d(0.0, -0.5, 0.0));  // below the press's force: presses on
+  script.evaluate(0.1, x, v);
+  CHECK(v.y() == Approx(-0.01));
+  script.sense(0.1, Vector3d(0.0, -2.0, 0.0));  // felt: the hold starts here
+  CHECK(script.segment() == 1);
+  script.evaluate(0.1, x, v);
+  CHECK(x.y() == Approx(0.009));
+  CHECK(v.y() == 0.0);
+  script.evaluate(0.2, x, v);
+  CHECK(x.y() == Approx(0.009));
+  // And a reset starts over, whatever was asked before.
+  script.reset(Vector3d(0.0, 0.02, 0.0));
+  script.evaluate(0.2, x, v);
+  CHECK(x.y() == Approx(0.018));
+  CHECK(script.segment() == 0);
+}
