@@ -10,6 +10,14 @@ void ContactTrace::reserve(std::size_t n) {
   operator_segment.reserve(n);
 }
 
+void ContactTrace::clear() {
+  for (auto* v : {&time_s, &penetration_m, &force_N, &touching, &saturated, &normal_x, &normal_y, &normal_z,
+                  &force_x_N, &force_y_N, &force_z_N, &x_m, &y_m, &z_m, &actuator_energy_J, &dissipated_energy_J, &kinetic_energy_J})
+    v->clear();
+  object.clear();
+  operator_segment.clear();
+}
+
 void ContactTrace::push_back(double t, double e, double f, bool touch, bool sat, int obj) {
   time_s.push_back(t);
   penetration_m.push_back(e);

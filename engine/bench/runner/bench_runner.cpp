@@ -154,9 +154,21 @@ Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json&
   return s;
 }
 
+namespace {
+// The last recycled trace of this thread (empty, with its capacity).
+thread_local ContactTrace spare_trace;
+}  // namespace
+
+void recycle(RunOutcome&& outcome) {
+  spare_trace = std::move(outcome.trace);
+  spare_trace.clear();
+}
+
 RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log, const MetricsOptions& mo,
                     double duration_s) {
   RunOutcome out;
+  out.trace = std::move(spare_trace);  // empty: cleared when recycled
+  spare_trace = ContactTrace{};
   std::unique_ptr<Engine> engine;
   {
     std::lock_guard lock(shared.mutex);
@@ -371,6 +383,7 @@ std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, co
         records[i] = run_record(run, scene, outcome);
         if (outcome.recorder) outcome.recorder->write_csv(options.csv_dir / (run_stem(run, scene) + ".csv"));
         if (options.on_run) options.on_run(run, scene, outcome);
+        recycle(std::move(outcome));
       } catch (const std::exception& e) {
         // Keyed like a run that worked, so that it lands in its own cell.
         const Scene& base = scenes[run.scene].scene;

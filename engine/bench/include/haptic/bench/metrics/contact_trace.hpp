@@ -47,6 +47,8 @@ struct ContactTrace {
 
   std::size_t size() const { return time_s.size(); }
   void reserve(std::size_t n);
+  // Empties every signal and keeps its capacity (a trace reused for the next run).
+  void clear();
   // Appends one tick; vectors that are used optionally stay in step.
   void push_back(double t, double e, double f, bool touch, bool sat, int obj);
 };

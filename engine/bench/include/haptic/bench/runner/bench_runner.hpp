@@ -101,6 +101,9 @@ struct RunOutcome {
 // Throws what build_engine throws, and Error for a device that is not simulated.
 RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
                     const MetricsOptions& metrics = {}, double duration_s = 0);
+// Gives a finished run's trace buffers back to this thread, for its next
+// simulate() to fill without allocating (and faulting in) them again.
+void recycle(RunOutcome&& outcome);
 
 // A number for the JSON reports: NaN and infinities become null.
 nlohmann::json number_or_null(double v);
