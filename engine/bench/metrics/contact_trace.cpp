@@ -27,4 +27,16 @@ void ContactTrace::push_back(double t, double e, double f, bool touch, bool sat,
   object.push_back(obj);
 }
 
+void ContactTrace::push_axes(const double normal[3], const double force_N[3], const double position_m[3]) {
+  normal_x.push_back(normal[0]);
+  normal_y.push_back(normal[1]);
+  normal_z.push_back(normal[2]);
+  force_x_N.push_back(force_N[0]);
+  force_y_N.push_back(force_N[1]);
+  force_z_N.push_back(force_N[2]);
+  x_m.push_back(position_m[0]);
+  y_m.push_back(position_m[1]);
+  z_m.push_back(position_m[2]);
+}
+
 }  // namespace haptic::bench

@@ -224,15 +224,7 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
     const bool saturated = (r.commanded_force_N - F).norm() > 1e-9 * (1.0 + F.norm()) ||
                            (info.max_force_N > 0 && F.norm() >= info.max_force_N * (1.0 - 1e-9));
     tr.push_back(r.time_s, e, f, touching, saturated, object);
-    tr.normal_x.push_back(normal.x());
-    tr.normal_y.push_back(normal.y());
-    tr.normal_z.push_back(normal.z());
-    tr.force_x_N.push_back(F.x());
-    tr.force_y_N.push_back(F.y());
-    tr.force_z_N.push_back(F.z());
-    tr.x_m.push_back(r.device.position_m.x());
-    tr.y_m.push_back(r.device.position_m.y());
-    tr.z_m.push_back(r.device.position_m.z());
+    tr.push_axes(normal.data(), F.data(), r.device.position_m.data());
     EnergyBalance energy;
     if (simulation->energy(energy)) {
       tr.dissipated_energy_J.push_back(energy.dissipated_J());

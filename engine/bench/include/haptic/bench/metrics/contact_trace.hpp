@@ -51,6 +51,8 @@ struct ContactTrace {
   void clear();
   // Appends one tick; vectors that are used optionally stay in step.
   void push_back(double t, double e, double f, bool touch, bool sat, int obj);
+  // The per-axis signals of the same tick (normal, force, position), in one call.
+  void push_axes(const double normal[3], const double force_N[3], const double position_m[3]);
 };
 
 }  // namespace haptic::bench
