@@ -154,9 +154,21 @@ Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json&
   return s;
 }
 
+namespace {
+// The last recycled trace of this thread (empty, with its capacity).
+thread_local ContactTrace spare_trace;
+}  // namespace
+
+void recycle(RunOutcome&& outcome) {
+  spare_trace = std::move(outcome.trace);
+  spare_trace.clear();
+}
+
 RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log, const MetricsOptions& mo,
                     double duration_s) {
   RunOutcome out;
+  out.trace = std::move(spare_trace);  // empty: cleared when recycled
+  spare_trace = ContactTrace{};
   std::unique_ptr<Engine> engine;
   {
     std::lock_guard lock(shared.mutex);
@@ -212,15 +224,7 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
     const bool saturated = (r.commanded_force_N - F).norm() > 1e-9 * (1.0 + F.norm()) ||
                            (info.max_force_N > 0 && F.norm() >= info.max_force_N * (1.0 - 1e-9));
     tr.push_back(r.time_s, e, f, touching, saturated, object);
-    tr.normal_x.push_back(normal.x());
-    tr.normal_y.push_back(normal.y());
-    tr.normal_z.push_back(normal.z());
-    tr.force_x_N.push_back(F.x());
-    tr.force_y_N.push_back(F.y());
-    tr.force_z_N.push_back(F.z());
-    tr.x_m.push_back(r.device.position_m.x());
-    tr.y_m.push_back(r.device.position_m.y());
-    tr.z_m.push_back(r.device.position_m.z());
+    tr.push_axes(normal.data(), F.data(), r.device.position_m.data());
     EnergyBalance energy;
     if (simulation->energy(energy)) {
       tr.dissipated_energy_J.push_back(energy.dissipated_J());
@@ -371,6 +375,7 @@ std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, co
         records[i] = run_record(run, scene, outcome);
         if (outcome.recorder) outcome.recorder->write_csv(options.csv_dir / (run_stem(run, scene) + ".csv"));
         if (options.on_run) options.on_run(run, scene, outcome);
+        recycle(std::move(outcome));
       } catch (const std::exception& e) {
         // Keyed like a run that worked, so that it lands in its own cell.
         const Scene& base = scenes[run.scene].scene;
