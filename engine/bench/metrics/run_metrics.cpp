@@ -5,6 +5,16 @@
 
 namespace haptic::bench {
 
+RunVerdict judge_run(const ContactTrace& trace, const MetricsContext& ctx, const MetricsOptions& o) {
+  StabilityOptions so = o.stability;
+  so.encoder_step_m = trace.encoder_step_m;
+  std::vector<int> intent = trace.operator_segment;
+  for (int& s : intent)
+    if (const auto it = ctx.continues.find(s); it != ctx.continues.end()) s = it->second;
+  return judge_phases(trace, contact_phases(trace, ctx.hold_segments, o.phases), band_force(trace, o.vibration),
+                      intent, so);
+}
+
 RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx, const MetricsOptions& o) {
   RunMetrics m;
   const auto episodes = contact_episodes(trace);
@@ -37,13 +47,7 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
   m.exit_force_jump = jump.last_N;
   m.exit_force_jump_max = jump.max_N;
 
-  StabilityOptions so = o.stability;
-  so.encoder_step_m = trace.encoder_step_m;
-  std::vector<int> intent = trace.operator_segment;
-  for (int& s : intent)
-    if (const auto it = ctx.continues.find(s); it != ctx.continues.end()) s = it->second;
-  const RunVerdict v = judge_phases(trace, contact_phases(trace, ctx.hold_segments, o.phases), band_force(trace, o.vibration),
-                                    intent, so);
+  const RunVerdict v = judge_run(trace, ctx, o);
   m.instability = v.kind;
   m.stable = v.stable();
   m.stability_reason = v.reason;

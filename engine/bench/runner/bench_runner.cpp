@@ -8,6 +8,7 @@
 #include <limits>
 #include <thread>
 
+#include "haptic/bench/metrics/early_verdict.hpp"
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/report/progress_bar.hpp"
 #include "haptic/bench/runner/stabilizer_labels.hpp"
@@ -155,7 +156,7 @@ Scene scene_for_run(const Scene& base, const RunSpec& run, const nlohmann::json&
 }
 
 RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log, const MetricsOptions& mo,
-                    double duration_s) {
+                    double duration_s, bool stop_once_unstable) {
   RunOutcome out;
   std::unique_ptr<Engine> engine;
   {
@@ -190,6 +191,11 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
   Eigen::Vector3d normal = Eigen::Vector3d::UnitY(), point = Eigen::Vector3d::Zero();
   int object = -1;
   double work = 0, e_prev = nan, f_prev = 0;
+  out.context = metrics_context(scene, out.operator_description);
+  // The early stop: judged where a run of hold segments has just ended (the
+  // only ticks where a verdict of the prefix can be the whole run's).
+  std::atomic<bool> stop{false};
+  bool was_holding = false;
   simulator.observe([&](const Rig&) {
     const TickRecord& r = engine->last();
     const auto contacts = engine->contacts();
@@ -230,18 +236,26 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
       if (std::isfinite(e) && std::isfinite(e_prev)) work += -f_prev * (e - e_prev);
       tr.actuator_energy_J.push_back(work);
     }
-    if (const int segment = simulation->operator_segment(); segment >= 0) tr.operator_segment.push_back(segment);
+    if (const int segment = simulation->operator_segment(); segment >= 0) {
+      tr.operator_segment.push_back(segment);
+      const bool holding = out.context.hold_segments.count(segment) > 0;
+      if (stop_once_unstable && was_holding && !holding && unstable_before_end(tr, out.context, mo))
+        stop.store(true, std::memory_order_relaxed);
+      was_holding = holding;
+    }
     e_prev = e;
     f_prev = f;
   });
   RunOptions run;
   run.duration_s = duration;
+  run.stop_requested = &stop;
   const RunReport report = simulator.run(run);
   out.ticks = report.ticks;
-  out.stop_reason = report.stop_reason;
+  // Our own stop is no fault of the engine.
+  out.stopped_early = stop.load() && report.stopped_on_request;
+  out.stop_reason = out.stopped_early ? std::string() : report.stop_reason;
   out.recorder = simulator.take_recorder();
 
-  out.context = metrics_context(scene, out.operator_description);
   out.metrics = compute_metrics(tr, out.context, mo);
   if (!out.stop_reason.empty()) {
     out.metrics.stable = false;

@@ -3,6 +3,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -21,6 +25,103 @@
 #include "haptic/units.hpp"
 
 namespace haptic::bench {
+
+namespace {
+
+// One operator sample's run at one stiffness, reduced to what the search reads.
+struct SampleRun {
+  std::exception_ptr error;  // the run could not be built or run
+  bool stable = true, stopped_early = false;
+  double displayed = 0;  // of the whole run unless stopped_early
+  std::string reason;    // the whole run's unless stopped_early (a later engine fault would name itself)
+  std::string device_model;
+  double period_s = 0;
+  nlohmann::json device_damping;  // the device's "damping" (null when not given)
+};
+
+// What every run of one cell shares (kept alive by the batches that helpers hold).
+struct CellScene {
+  Scene base;
+  std::string stabilizer;
+};
+
+SampleRun run_sample(const CellScene& cell, double k, int op, const ZWidthOptions& o, SharedRegistry& shared,
+                     bool stop_once_unstable) {
+  SampleRun r;
+  try {
+    RunSpec spec{0, 0, cell.stabilizer, k, 0, op};
+    const Scene run_scene = scene_for_run(cell.base, spec, o.settings, shared);
+    const RunOutcome out = simulate(run_scene, shared, false, {}, o.duration_s, stop_once_unstable);
+    r.stable = out.metrics.stable;
+    r.stopped_early = out.stopped_early;
+    r.displayed = out.metrics.displayed_stiffness;
+    r.reason = out.metrics.stability_reason;
+    r.device_model = out.device_model;
+    r.period_s = out.trace.period_s;
+    r.device_damping = run_scene.devices[0].device.config.value("damping", nlohmann::json());
+  } catch (...) {
+    r.error = std::current_exception();
+  }
+  return r;
+}
+
+// The operator samples 1 .. operators of one stiffness: claimed in order by
+// the cell that asks (and by idle threads once no cell is left to start),
+// read in order by that cell. A sample claimed past the cell's decision is
+// run for nothing and read by no one.
+struct Batch {
+  std::shared_ptr<const CellScene> cell;
+  double k = 0;
+  int count = 0;
+  std::atomic<int> next{0};
+  std::vector<SampleRun> results;
+  std::vector<char> done;
+  std::mutex mutex;
+  std::condition_variable ready;
+};
+
+// The batches open for help, and whether any cell is still searching.
+struct HelpBoard {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::shared_ptr<Batch>> open;
+  std::size_t searching = 0;  // cells started or still to start
+};
+
+void run_claimed(Batch& b, int index, const ZWidthOptions& o, SharedRegistry& shared) {
+  SampleRun r = run_sample(*b.cell, b.k, index + 1, o, shared, true);
+  std::lock_guard lock(b.mutex);
+  b.results[index] = std::move(r);
+  b.done[index] = 1;
+  b.ready.notify_all();
+}
+
+// An idle thread: runs unclaimed samples of open batches until no cell is searching.
+void help(HelpBoard& board, const ZWidthOptions& o, SharedRegistry& shared) {
+  for (;;) {
+    std::shared_ptr<Batch> b;
+    int index = -1;
+    {
+      std::unique_lock lock(board.mutex);
+      board.changed.wait(lock, [&] {
+        if (board.searching == 0) return true;
+        for (const auto& open : board.open)
+          if (open->next.load() < open->count) return true;
+        return false;
+      });
+      if (board.searching == 0) return;
+      for (const auto& open : board.open)
+        if ((index = open->next.fetch_add(1)) < open->count) {
+          b = open;
+          break;
+        }
+      if (!b) continue;
+    }
+    run_claimed(*b, index, o, shared);
+  }
+}
+
+}  // namespace
 
 std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry& registry, const ZWidthOptions& o) {
   SharedRegistry shared{registry, {}};
@@ -44,65 +145,137 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
   }
   std::vector<ZWidthCell> cells(tasks.size());
   ProgressBar progress(tasks.size(), "zwidth", o.progress);
-  parallel_for(tasks.size(), o.jobs, [&](std::size_t i) {
+  HelpBoard board;
+  board.searching = tasks.size();
+  std::atomic<std::size_t> next_cell{0};
+  const auto search = [&](std::size_t i) {
       const Task& t = tasks[i];
-      Scene base = bases[t.device];
-      for (auto& obj : base.objects) obj.material.damping_N_s_per_m = t.damping;
+      auto cell_scene = std::make_shared<CellScene>(CellScene{bases[t.device], t.stabilizer});
+      for (auto& obj : cell_scene->base.objects) obj.material.damping_N_s_per_m = t.damping;
       ZWidthCell& c = cells[i];
       c.stabilizer = t.stabilizer;
       c.damping_N_s_per_m = t.damping;
       // Stable for at least min_stable_fraction of the population at
       // stiffness k? Samples 1 .. operators (all drawn, so every press is
-      // scaled to this device's continuous force); stops once too many fail.
+      // scaled to this device's continuous force), read in order; stops once
+      // too many fail. A run is stopped once it is known to be unstable
+      // (early_verdict.hpp): its verdict is exact, while its displayed
+      // stiffness and (should the engine fault later) its reason are not, so
+      // those are taken from the whole run, run again, where the result reads them.
       const int allowed = o.operators - static_cast<int>(std::ceil(o.min_stable_fraction * o.operators - 1e-9));
       std::vector<double> displayed;  // k_d of the population at the last stable K: K_max's in the end
+      std::vector<int> displayed_partial;  // samples of `displayed` stopped early (their k_d is the prefix's)
+      double displayed_k = 0;
       std::string first_failure;      // of the last K evaluated
+      int first_failure_op = 0;
+      bool first_failure_partial = false;
+      int note_op = 0;
+      double note_k = 0;
+      bool note_partial = false;
       auto stable = [&](double k) {
         int failed = 0;
         first_failure.clear();
+        first_failure_partial = false;
         std::vector<double> kd;
-        for (int op = 1; op <= o.operators; ++op) {
-          RunSpec spec{0, 0, t.stabilizer, k, 0, op};
-          const Scene run_scene = scene_for_run(base, spec, o.settings, shared);
-          const RunOutcome out = simulate(run_scene, shared, false, {}, o.duration_s);
-          ++c.runs;
-          if (c.device.empty()) {
-            c.device = out.device_model;
-            // Colgate & Schenkel: b_m > K T / 2 + |B|.
-            const double bm = run_scene.devices[0].device.config.value("damping", nlohmann::json()).is_null()
-                                  ? std::numeric_limits<double>::quiet_NaN()
-                                  : to_si(run_scene.devices[0].device.config["damping"], "N*s/m", "device.damping");
-            c.passivity_bound_N_per_m = std::max(0.0, 2.0 * (bm - std::abs(t.damping)) * (1.0 / out.trace.period_s));
-          }
-          kd.push_back(out.metrics.displayed_stiffness);
-          if (!out.metrics.stable) {
-            if (failed == 0) first_failure = "operator sample " + std::to_string(op) + ": " + out.metrics.stability_reason;
-            if (++failed > allowed) return false;
-          }
+        std::vector<int> partial;
+        auto b = std::make_shared<Batch>();
+        b->cell = cell_scene;
+        b->k = k;
+        b->count = o.operators;
+        b->results.resize(static_cast<std::size_t>(o.operators));
+        b->done.assign(static_cast<std::size_t>(o.operators), 0);
+        {
+          std::lock_guard lock(board.mutex);
+          board.open.push_back(b);
         }
+        board.changed.notify_all();
+        const auto close = [&] {
+          b->next.store(b->count);  // nothing more to claim
+          std::lock_guard lock(board.mutex);
+          board.open.erase(std::find(board.open.begin(), board.open.end(), b));
+        };
+        try {
+          for (int j = 0; j < o.operators; ++j) {
+            for (;;) {
+              {
+                std::unique_lock lock(b->mutex);
+                if (b->done[j]) break;
+              }
+              if (const int claim = b->next.fetch_add(1); claim < b->count) {
+                run_claimed(*b, claim, o, shared);
+              } else {
+                std::unique_lock lock(b->mutex);
+                b->ready.wait(lock, [&] { return b->done[j] != 0; });
+                break;
+              }
+            }
+            SampleRun out;
+            {
+              std::lock_guard lock(b->mutex);
+              out = std::move(b->results[j]);
+            }
+            const int op = j + 1;
+            if (out.error) std::rethrow_exception(out.error);
+            ++c.runs;
+            if (c.device.empty()) {
+              c.device = out.device_model;
+              // Colgate & Schenkel: b_m > K T / 2 + |B|.
+              const double bm = out.device_damping.is_null()
+                                    ? std::numeric_limits<double>::quiet_NaN()
+                                    : to_si(out.device_damping, "N*s/m", "device.damping");
+              c.passivity_bound_N_per_m = std::max(0.0, 2.0 * (bm - std::abs(t.damping)) * (1.0 / out.period_s));
+            }
+            kd.push_back(out.displayed);
+            if (out.stopped_early) partial.push_back(op);
+            if (!out.stable) {
+              if (failed == 0) {
+                first_failure = "operator sample " + std::to_string(op) + ": " + out.reason;
+                first_failure_op = op;
+                first_failure_partial = out.stopped_early;
+              }
+              if (++failed > allowed) {
+                close();
+                return false;
+              }
+            }
+          }
+        } catch (...) {
+          close();
+          throw;
+        }
+        close();
         displayed = kd;
+        displayed_partial = partial;
+        displayed_k = k;
         return true;
+      };
+      const auto noted = [&](double k) {
+        c.note = first_failure;
+        note_op = first_failure_op;
+        note_partial = first_failure_partial;
+        note_k = k;
       };
       const double nan = std::numeric_limits<double>::quiet_NaN();
       double lo = o.k_min_N_per_m, hi = o.k_max_N_per_m;
       // The note is always the first failing hand of the unstable end of the bracket.
+      bool failed_cell = false;
       try {
         if (stable(hi)) {
           c.k_stable_N_per_m = hi;
           c.k_unstable_N_per_m = nan;
         } else {
-          c.note = first_failure;
+          noted(hi);
           if (!stable(lo)) {
             c.k_stable_N_per_m = nan;
             c.k_unstable_N_per_m = lo;
-            c.note = first_failure;
+            noted(lo);
           } else {
             for (int step = 0; step < o.steps; ++step) {
               const double mid = std::sqrt(lo * hi);
               if (stable(mid)) lo = mid;
               else {
                 hi = mid;
-                c.note = first_failure;
+                noted(mid);
               }
             }
             c.k_stable_N_per_m = lo;
@@ -113,12 +286,49 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
         // A run that cannot be built fails this cell, not the process.
         c.k_stable_N_per_m = c.k_unstable_N_per_m = nan;
         c.note = std::string("error: ") + e.what();
+        failed_cell = true;
+      }
+      // What the result reads of a stopped run, from the whole run (not counted again).
+      try {
+        if (!failed_cell && note_partial) {
+          const SampleRun whole = run_sample(*cell_scene, note_k, note_op, o, shared, false);
+          if (whole.error) std::rethrow_exception(whole.error);
+          c.note = "operator sample " + std::to_string(note_op) + ": " + whole.reason;
+        }
+        for (const int op : displayed_partial) {
+          const SampleRun whole = run_sample(*cell_scene, displayed_k, op, o, shared, false);
+          if (whole.error) std::rethrow_exception(whole.error);
+          displayed[static_cast<std::size_t>(op - 1)] = whole.displayed;
+        }
+      } catch (const std::exception& e) {
+        c.k_stable_N_per_m = c.k_unstable_N_per_m = nan;
+        c.note = std::string("error: ") + e.what();
       }
       const nlohmann::json kd = median_iqr(displayed);
       c.displayed_median_N_per_m = kd["median"].is_number() ? kd["median"].get<double>() : nan;
       c.displayed_q1_N_per_m = kd["iqr"][0].is_number() ? kd["iqr"][0].get<double>() : nan;
       c.displayed_q3_N_per_m = kd["iqr"][1].is_number() ? kd["iqr"][1].get<double>() : nan;
       progress.advance();
+  };
+  // Each thread searches cells while any is left to start, then helps the
+  // cells still searching with their next samples (so that the last long
+  // searches do not leave a core idle).
+  const int threads = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(tasks.size(), 1))));
+  parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t) {
+    for (std::size_t i; (i = next_cell.fetch_add(1)) < tasks.size();) {
+      try {
+        search(i);
+      } catch (...) {
+        std::lock_guard lock(board.mutex);
+        --board.searching;
+        board.changed.notify_all();
+        throw;
+      }
+      std::lock_guard lock(board.mutex);
+      --board.searching;
+      board.changed.notify_all();
+    }
+    help(board, o, shared);
   });
   progress.finish();
   return cells;

@@ -1,6 +1,6 @@
 # Mirrors engine/bench: metrics/, verdicts/, runner/, report/, perf/.
 haptic_add_test(NAME test_bench
-  SOURCES metrics/test_metrics.cpp metrics/test_felt_vibration.cpp metrics/test_first_touch.cpp
+  SOURCES metrics/test_metrics.cpp metrics/test_felt_vibration.cpp metrics/test_first_touch.cpp metrics/test_early_verdict.cpp
           verdicts/test_stability.cpp verdicts/test_verdict_validation.cpp verdicts/test_claims.cpp
           runner/test_runner.cpp runner/test_population.cpp runner/test_zwidth.cpp runner/test_stability_map.cpp
           runner/test_claim_search.cpp runner/test_favourable_scenes.cpp

@@ -91,5 +91,8 @@ struct MetricsContext {
 
 RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& context,
                            const MetricsOptions& options = {});
+// The stability verdict compute_metrics gives (stable, instability, stability_reason
+// and the phase figures): judge_phases over the operator's contact phases.
+RunVerdict judge_run(const ContactTrace& trace, const MetricsContext& context, const MetricsOptions& options = {});
 
 }  // namespace haptic::bench

@@ -93,14 +93,21 @@ struct RunOutcome {
   std::string device_model;
   OperatorDescription operator_description;  // the simulated operator that ran
   std::string stop_reason;  // "" when the duration elapsed
+  // With stop_once_unstable: the run stopped once its verdict was known to be
+  // unstable (early_verdict.hpp). metrics.stable, instability and
+  // stability_reason are the whole run's (but for a fault of the engine that
+  // would have come later); every other figure is of the shorter trace.
+  bool stopped_early = false;
   std::size_t ticks = 0;
   std::unique_ptr<Recorder> recorder;  // the engine's per-tick log when asked for
 };
 
 // Builds the engine and simulates scene.duration_s (or `duration_s` > 0).
+// stop_once_unstable: stop as soon as the run's verdict is known to be
+// unstable (at the end of a contact phase judged unstable; stopped_early).
 // Throws what build_engine throws, and Error for a device that is not simulated.
 RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
-                    const MetricsOptions& metrics = {}, double duration_s = 0);
+                    const MetricsOptions& metrics = {}, double duration_s = 0, bool stop_once_unstable = false);
 
 // A number for the JSON reports: NaN and infinities become null.
 nlohmann::json number_or_null(double v);
