@@ -14,7 +14,8 @@ using namespace haptic::bench;
 
 namespace {
 
-// The flat surface's plain spring with operator sample `op` at stiffness k, its full 10 s.
+// The flat surface's plain spring with operator sample `op` (0: the scene's own
+// hand, whose script leaves the wall before the run's 10 s end) at stiffness k.
 RunOutcome flat_wall_run(double k_N_per_m, int op, bool stop_once_unstable) {
   static SharedRegistry shared{haptic::test::registry(), {}};
   const haptic::Scene base = haptic::load_scene(haptic::test::scene_path("paper/flat_surface.json"), {});
@@ -49,7 +50,7 @@ std::size_t end_of_first_hold(const ContactTrace& t, const MetricsContext& c) {
 
 TEST_CASE("early verdict: only a prefix with every phase closed and one unstable has one", "[bench][early_verdict]") {
   // 20 N/mm on the plain spring is far above this device's passivity bound (1 N/mm).
-  const RunOutcome full = flat_wall_run(20000.0, 1, false);
+  const RunOutcome full = flat_wall_run(20000.0, 0, false);
   REQUIRE_FALSE(full.metrics.stable);
   REQUIRE(full.stop_reason.empty());
   const std::size_t cut = end_of_first_hold(full.trace, full.context);
@@ -65,7 +66,7 @@ TEST_CASE("early verdict: only a prefix with every phase closed and one unstable
   CHECK(early->reason == full.metrics.stability_reason);
 
   // A stable run has none anywhere.
-  const RunOutcome calm = flat_wall_run(500.0, 1, false);
+  const RunOutcome calm = flat_wall_run(500.0, 0, false);
   REQUIRE(calm.metrics.stable);
   const std::size_t calm_cut = end_of_first_hold(calm.trace, calm.context);
   REQUIRE(calm_cut < calm.trace.size());
@@ -74,10 +75,11 @@ TEST_CASE("early verdict: only a prefix with every phase closed and one unstable
 }
 
 TEST_CASE("simulate: a run stopped once unstable has the verdict of the run to its end", "[bench][early_verdict]") {
-  for (const int op : {1, 2}) {
-    INFO("operator sample " << op);
-    const RunOutcome full = flat_wall_run(20000.0, op, false);
-    const RunOutcome stopped = flat_wall_run(20000.0, op, true);
+  // Bouncing at 20 N/mm, force chatter at 6 N/mm (the plain spring's bound is 1 N/mm).
+  for (const double k : {20000.0, 6000.0}) {
+    INFO("K " << k);
+    const RunOutcome full = flat_wall_run(k, 0, false);
+    const RunOutcome stopped = flat_wall_run(k, 0, true);
     REQUIRE_FALSE(full.metrics.stable);
     CHECK_FALSE(full.stopped_early);
     CHECK(stopped.stopped_early);
@@ -87,12 +89,17 @@ TEST_CASE("simulate: a run stopped once unstable has the verdict of the run to i
     CHECK(stopped.metrics.instability == full.metrics.instability);
     CHECK(stopped.metrics.stability_reason == full.metrics.stability_reason);
   }
-  // A stable run is simulated to its end, with the same figures.
-  const RunOutcome full = flat_wall_run(500.0, 1, false);
-  const RunOutcome watched = flat_wall_run(500.0, 1, true);
+  // A stable run is simulated to its end, with the same figures; so is one
+  // whose contact phase is still open at the end (a population sample's longer script).
+  const RunOutcome full = flat_wall_run(500.0, 0, false);
+  const RunOutcome watched = flat_wall_run(500.0, 0, true);
   REQUIRE(full.metrics.stable);
   CHECK_FALSE(watched.stopped_early);
   CHECK(watched.ticks == full.ticks);
   CHECK(watched.metrics.stability_reason == full.metrics.stability_reason);
   CHECK(watched.metrics.displayed_stiffness == full.metrics.displayed_stiffness);
+  const RunOutcome open = flat_wall_run(20000.0, 1, true);
+  CHECK_FALSE(open.metrics.stable);
+  CHECK_FALSE(open.stopped_early);
+  CHECK(open.ticks == full.ticks);
 }

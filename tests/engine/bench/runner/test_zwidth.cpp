@@ -115,16 +115,16 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 }  // namespace
 
 TEST_CASE("zwidth: stopped runs and helping threads give the search as defined", "[bench][zwidth]") {
-  // The scene's full 10 s, so that unstable runs stop early at the end of
-  // their contact phase; one failure in three allowed, so that a stable K
-  // can hold a stopped run whose felt stiffness is read.
+  // 20 s, so that the population's scripts leave the wall and unstable runs
+  // stop early at the end of their contact phase; one failure in three
+  // allowed, so that a stable K can hold a stopped run whose felt stiffness is read.
   const auto file = haptic::test::scene_path("paper/flat_surface.json");
   ZWidthOptions o = options(0.6);
   o.operators = 3;
   o.k_min_N_per_m = 500.0;
   o.k_max_N_per_m = 20000.0;
   o.steps = 3;
-  o.duration_s = 0;
+  o.duration_s = 20.0;
   const ZWidthCell want = reference_search(file, o);
   INFO(want.note);
   REQUIRE(std::isfinite(want.k_stable_N_per_m));
