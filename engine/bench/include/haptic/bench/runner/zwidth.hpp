@@ -5,7 +5,9 @@
 // (operator_population.hpp, samples 1 .. operators, presses scaled to each
 // device's continuous force), found by bisection in log K, with the
 // displayed stiffness the population felt there. The stable (K, B) region
-// is the set below K_max(B).
+// is the set below K_max(B). A run stops once it is known unstable
+// (early_verdict.hpp) and idle threads run the next samples of the searches
+// still going; neither changes a figure or the runs counted.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
