@@ -62,9 +62,11 @@ function(haptic_add_test)
   # The sanitizer tree leaves out the cases tagged [long]: each repeats one
   # simulation over many hands, scenes or presses, reaches no code the other
   # cases miss, and takes most of a minute at -O0 under ASan. Release runs them.
+  # A spec of exclusions alone would also match the hidden cases ([.measure]
+  # and the like, run by hand), so it excludes them too.
   set(_spec "")
   if(HAPTIC_SANITIZE)
-    set(_spec TEST_SPEC "~[long]")
+    set(_spec TEST_SPEC "~[long]~[.]")
   endif()
   catch_discover_tests(${T_NAME} ${_spec} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
     PROPERTIES ENVIRONMENT "HAPTIC_PLUGIN_PATH=")
