@@ -1,6 +1,6 @@
 // haptic perf: the engine's speed figures, printed and (--json) written.
-//   default     simulation speed (simulated s per wall s) and tick compute
-//               time of each scene
+//   default     simulation speed (simulated s per wall s), tick compute
+//               time and the recorder's cost per column of each scene
 //   --servo     real-time period statistics at 1 kHz and 10 kHz
 //   --collision per-tick collision + proxy cost (see docs/collision.md)
 //   --compare   each figure against a saved --json run, as a ratio
@@ -78,6 +78,29 @@ nlohmann::json simulation_figures(const Options& o, PluginRegistry& registry) {
   return out;
 }
 
+// The same runs with the per-tick recorder on (room for every tick, reserved
+// before the run): what a recorded column costs a tick, from CPU times.
+void recorder_figures(const Options& o, PluginRegistry& registry, nlohmann::json& simulation) {
+  bench::Table table({"scene", "columns", "cpu ns/tick off", "cpu ns/tick on", "added ns/tick", "ns/column"});
+  bench::SimulationSpeedOptions recorded;
+  recorded.record = true;
+  for (std::size_t i = 0; i < o.scenes.size(); ++i) {
+    const Scene scene = load_scene(o.scenes[i]);
+    const auto speed = bench::measure_simulation_speed(scene, registry, recorded);
+    nlohmann::json& figures = simulation[i];
+    const double off = figures["cpu_ns_per_tick"].get<double>();
+    const double added = speed.cpu_ns_per_tick - off;
+    const double per_column = speed.recorded_columns ? added / static_cast<double>(speed.recorded_columns) : 0.0;
+    table.add_row({scene.name, std::to_string(speed.recorded_columns), bench::fixed(off, 0),
+                   bench::fixed(speed.cpu_ns_per_tick, 0), bench::fixed(added, 0), bench::fixed(per_column, 2)});
+    figures["recorder"] = {{"columns", speed.recorded_columns},
+                           {"cpu_ns_per_tick", speed.cpu_ns_per_tick},
+                           {"cpu_ns_per_column", per_column}};
+  }
+  std::printf("The per-tick recorder's cost (the same scenes, recorder on; CPU time, best of 3)\n%s\n",
+              table.render().c_str());
+}
+
 nlohmann::json servo_figures(const Options& o, PluginRegistry& registry) {
   nlohmann::json out = nlohmann::json::array();
   bench::Table table({"rate Hz", "ticks", "period err p50 us", "p99 us", "p99.9 us", "max us", "overruns"});
@@ -148,6 +171,7 @@ void setup(CLI::App& app) {
     } else {
       out["kind"] = bench::kPerfSimulationKind;
       out["simulation"] = simulation_figures(*o, registry);
+      recorder_figures(*o, registry, out["simulation"]);
       // The headline figure: the flat wall with a hand operator (the last default scene).
       out["sim_speed_x_realtime"] = out["simulation"].back()["sim_speed_x_realtime"];
       if (o->servo) out["servo"] = servo_figures(*o, registry);

@@ -21,7 +21,6 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
   const double h = o.path_hysteresis_m > 0 ? o.path_hysteresis_m : default_path_hysteresis(trace);
   const auto paths = pressing_paths(trace, episodes, h);
   const auto stiff = path_stiffness(trace, paths, o.stiffness);
-  const auto onsets = contact_onsets(trace, episodes, paths, o.rate_hardness);
   const std::size_t last = o.stiffness.summary_paths;
 
   m.contacts = episodes.size();
@@ -29,6 +28,28 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
   m.displayed_stiffness = displayed_stiffness(stiff, -1, last);
   m.displayed_stiffness_slope = displayed_stiffness_slope(stiff, -1, last);
   for (int a = 0; a < 3; ++a) m.displayed_stiffness_axes[a] = displayed_stiffness_axis(stiff, a, last);
+  const double q = trace.encoder_step_m;
+  if (std::isnan(m.displayed_stiffness))
+    m.null_reasons["displayed_stiffness"] =
+        paths.empty() ? "no pressing path"
+                      : "no pressing path reached " +
+                            std::string(q > 0 ? "2 encoder counts" : "the minimum depth") + " unsaturated";
+  const RunVerdict v = judge_run(trace, ctx, o);
+  m.instability = v.kind;
+  m.stable = v.stable();
+  m.stability_reason = v.reason;
+  m.felt_vibration = v.felt_vibration_N;
+  m.settling_time = v.settling_time_s;
+  m.contact_losses = v.contact_losses;
+  m.oscillation_peak_to_peak = v.peak_to_peak_m;
+  m.oscillation_peak_to_peak_counts = v.peak_to_peak_counts;
+  m.oscillation_growth = v.growth;
+  m.contact_phases = v.phases;
+  if (v.phases == 0) m.null_reasons["felt_vibration"] = v.reason;
+  else if (std::isnan(m.settling_time)) m.null_reasons["settling_time"] = "still above the perception threshold at the end of a contact phase";
+  if (o.verdict_and_stiffness_only) return m;
+
+  const auto onsets = contact_onsets(trace, episodes, paths, o.rate_hardness);
   m.rate_hardness = rate_hardness(onsets);
   m.first_touch_rate_hardness = first_touch_rate_hardness(onsets, episodes);
   m.recontact_rate_hardness = recontact_rate_hardness(onsets, episodes);
@@ -47,25 +68,7 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
   m.exit_force_jump = jump.last_N;
   m.exit_force_jump_max = jump.max_N;
 
-  const RunVerdict v = judge_run(trace, ctx, o);
-  m.instability = v.kind;
-  m.stable = v.stable();
-  m.stability_reason = v.reason;
-  m.felt_vibration = v.felt_vibration_N;
-  m.settling_time = v.settling_time_s;
-  m.contact_losses = v.contact_losses;
-  m.oscillation_peak_to_peak = v.peak_to_peak_m;
-  m.oscillation_peak_to_peak_counts = v.peak_to_peak_counts;
-  m.oscillation_growth = v.growth;
-  m.contact_phases = v.phases;
-
   // Null metrics say why.
-  const double q = trace.encoder_step_m;
-  if (std::isnan(m.displayed_stiffness))
-    m.null_reasons["displayed_stiffness"] =
-        paths.empty() ? "no pressing path"
-                      : "no pressing path reached " +
-                            std::string(q > 0 ? "2 encoder counts" : "the minimum depth") + " unsaturated";
   if (std::isnan(m.rate_hardness))
     m.null_reasons["rate_hardness"] =
         episodes.empty() ? "no contact"
@@ -80,8 +83,6 @@ RunMetrics compute_metrics(const ContactTrace& trace, const MetricsContext& ctx,
                          : "the first contact has no usable onset (not from free space, fewer than " +
                                std::to_string(o.rate_hardness.min_samples) +
                                " samples of rising penetration, or the controller's noise)";
-  if (v.phases == 0) m.null_reasons["felt_vibration"] = v.reason;
-  else if (std::isnan(m.settling_time)) m.null_reasons["settling_time"] = "still above the perception threshold at the end of a contact phase";
   if (std::isnan(m.energy.per_cycle_trend_J)) m.null_reasons["energy_per_cycle_trend"] = "fewer than 3 in-contact cycles";
 
   // Per touched object, in object order.

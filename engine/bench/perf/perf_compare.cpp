@@ -19,7 +19,7 @@ constexpr double kNoRatio = std::numeric_limits<double>::quiet_NaN();
 // A speed (simulated s per wall s) is better higher; a time or cost better lower.
 bool is_speed(const std::string& figure) { return figure.find("x_realtime") != std::string::npos; }
 bool is_time(const std::string& figure) {
-  return figure.find("_us") != std::string::npos || figure.find("ns_per_tick") != std::string::npos ||
+  return figure.find("_us") != std::string::npos || figure.find("ns_per_") != std::string::npos ||
          figure.find("ratio_to_analytic_plane") != std::string::npos;
 }
 

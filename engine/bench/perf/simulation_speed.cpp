@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <vector>
 
@@ -27,6 +28,11 @@ SimulationSpeed measure_simulation_speed(const Scene& scene, PluginRegistry& reg
   std::vector<double> speeds;
   for (int k = 0; k < repeats; ++k) {
     Simulator sim(build_rig(scene, registry));
+    if (options.record) {
+      const double rate_hz = 1.0 / sim.nominal_period_s();
+      const auto rows = static_cast<std::size_t>(std::ceil(out.simulated_s * rate_hz)) + 1;
+      out.recorded_columns = sim.record(rows).columns().size();
+    }
     RunOptions run_options;
     run_options.duration_s = out.simulated_s;
     run_options.realtime = false;
@@ -38,6 +44,10 @@ SimulationSpeed measure_simulation_speed(const Scene& scene, PluginRegistry& reg
     if (!report.stop_reason.empty())
       throw Error("simulation speed of " + scene.name + ": the run stopped early: " + report.stop_reason);
     out.ticks = report.ticks;
+    if (const Recorder* recorder = sim.recorder()) {
+      out.recorded_rows = recorder->rows();
+      out.dropped_rows = recorder->dropped();
+    }
     const double simulated = report.simulated_s;
     speeds.push_back(wall > 0.0 ? simulated / wall : 0.0);
     if (k == 0 || wall < out.best_wall_s) out.best_wall_s = wall;

@@ -114,7 +114,9 @@ nlohmann::json stability_map(const std::filesystem::path& file, const MapAxis& x
       try {
         const Scene& base = *scenes[p.iy * x.values.size() + p.ix];
         const RunSpec spec{p.index, 0, label, std::nan(""), 0, 0};
-        const RunOutcome r = simulate(scene_for_run(base, spec, o.settings, shared), shared, false, {}, o.duration_s);
+        MetricsOptions reads;
+        reads.verdict_and_stiffness_only = true;
+        const RunOutcome r = simulate(scene_for_run(base, spec, o.settings, shared), shared, false, reads, o.duration_s);
         rec["stable"] = r.metrics.stable;
         rec["instability"] = to_string(r.metrics.instability);
         rec["felt_vibration"] = number_or_null(r.metrics.felt_vibration);

@@ -51,7 +51,9 @@ SampleRun run_sample(const CellScene& cell, double k, int op, const ZWidthOption
   try {
     RunSpec spec{0, 0, cell.stabilizer, k, 0, op};
     const Scene run_scene = scene_for_run(cell.base, spec, o.settings, shared);
-    const RunOutcome out = simulate(run_scene, shared, false, {}, o.duration_s, stop_once_unstable);
+    MetricsOptions reads;
+    reads.verdict_and_stiffness_only = true;
+    const RunOutcome out = simulate(run_scene, shared, false, reads, o.duration_s, stop_once_unstable);
     r.stable = out.metrics.stable;
     r.stopped_early = out.stopped_early;
     r.displayed = out.metrics.displayed_stiffness;

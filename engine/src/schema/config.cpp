@@ -15,22 +15,15 @@ using schema::found;
 using schema::with_article;
 
 nlohmann::json default_json(const ConfigKey& key) {
+  // Without exceptions: a bare word is no JSON text, and a run that builds
+  // its engine afresh reads every default of every plugin.
   const std::string text = key.default_value ? key.default_value : "";
-  if (key.type == ConfigType::string || key.type == ConfigType::quantity) {
-    // Quantities: a JSON number or a unit string. Strings: JSON text
-    // ("\"unnamed device\"") or the bare word ("literal").
-    try {
-      nlohmann::json parsed = nlohmann::json::parse(text);
-      if (key.type == ConfigType::quantity || parsed.is_string()) return parsed;
-    } catch (const nlohmann::json::exception&) {
-    }
-    return text;
-  }
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    return text;
-  }
+  const nlohmann::json parsed = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (parsed.is_discarded()) return text;
+  // Quantities: a JSON number or a unit string. Strings: JSON text
+  // ("\"unnamed device\"") or the bare word ("literal").
+  if (key.type == ConfigType::string && !parsed.is_string()) return text;
+  return parsed;
 }
 
 std::string format_si(double v, const char* unit) {

@@ -47,7 +47,7 @@ def test_a_run_against_its_saved_figures_prints_a_ratio_for_each(haptic, tmp_pat
     assert set(rows) == {"sim_speed_x_realtime", "median_sim_speed_x_realtime", "ns_per_tick",
                          "cpu_x_realtime", "cpu_ns_per_tick",
                          "tick_compute_us.p50", "tick_compute_us.p99", "tick_compute_us.p99_9",
-                         "tick_compute_us.max"}
+                         "tick_compute_us.max", "recorder.cpu_ns_per_tick", "recorder.cpu_ns_per_column"}
     # The base column is the saved figure; now/base is now divided by it.
     tick = rows["ns_per_tick"]
     assert float(tick[3]) == round(figures["simulation"][0]["ns_per_tick"], 3)

@@ -76,3 +76,20 @@ TEST_CASE("bench: simulation speed of the flat wall with a hand operator", "[.be
               s.x_realtime, s.median_x_realtime, s.ns_per_tick, s.ticks, s.cpu_x_realtime, s.cpu_ns_per_tick);
   CHECK(s.x_realtime > 0.0);
 }
+
+TEST_CASE("simulation speed with the recorder on: a row for every tick, none dropped, the rig's columns") {
+  const auto scene = haptic::load_scene(here() / "scenes/flat_wall_hand.json");
+  haptic::bench::SimulationSpeedOptions o;
+  o.repeats = 1;
+  o.simulated_s = 0.5;
+  const auto off = haptic::bench::measure_simulation_speed(scene, haptic::test::registry(), o);
+  CHECK(off.recorded_columns == 0);
+  CHECK(off.recorded_rows == 0);
+  o.record = true;
+  const auto on = haptic::bench::measure_simulation_speed(scene, haptic::test::registry(), o);
+  haptic::Simulator sim(haptic::build_rig(scene, haptic::test::registry()));
+  CHECK(on.recorded_columns == sim.rig().record_columns().size());
+  CHECK(on.ticks == off.ticks);
+  CHECK(on.recorded_rows == on.ticks);
+  CHECK(on.dropped_rows == 0);
+}

@@ -30,6 +30,10 @@ struct MetricsOptions {
   StabilityOptions stability;  // encoder_step_m is taken from the trace
   FeltVibrationOptions vibration;
   double path_hysteresis_m = 0;  // 0 = default_path_hysteresis(trace)
+  // Only the verdict (judge_run's fields) and the displayed stiffness (with
+  // its slope, per axis and null reason); every other metric keeps its
+  // default. What the Z-width search and the stability map read.
+  bool verdict_and_stiffness_only = false;
 };
 
 struct ObjectMetrics {
