@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include "haptic/bench/metrics/least_squares.hpp"
 
@@ -25,9 +27,15 @@ std::vector<ContactOnset> contact_onsets(const ContactTrace& trace, std::span<co
     if (end - ep.begin < o.min_samples) continue;
     // Both slopes without the force's outliers: a passivity controller's
     // spike cannot double it, a clean onset keeps every sample.
-    const auto mask = without_outliers(trace.time_s, trace.force_N, ep.begin, end, trace.saturated);
-    const double fdot = least_squares_slope(trace.time_s, trace.force_N, ep.begin, end, mask);
-    const double edot = least_squares_slope(trace.time_s, trace.penetration_m, ep.begin, end, mask);
+    // On the window's samples alone (its mask is its size, not the trace's).
+    const std::size_t n = end - ep.begin;
+    const auto window = [&](const std::vector<double>& v) {
+      return v.empty() ? std::span<const double>() : std::span<const double>(v).subspan(ep.begin, n);
+    };
+    const auto time = window(trace.time_s), force = window(trace.force_N);
+    const auto mask = without_outliers(time, force, 0, n, window(trace.saturated));
+    const double fdot = least_squares_slope(time, force, 0, n, mask);
+    const double edot = least_squares_slope(time, window(trace.penetration_m), 0, n, mask);
     if (!(edot > 0) || !std::isfinite(fdot)) continue;
     // The rise is meaningful only when the force's scatter about its line
     // (rms, the outliers included) stays below a quarter of the rise over
