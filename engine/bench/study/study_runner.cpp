@@ -317,8 +317,9 @@ std::string sensitivity_text(const nlohmann::json& report) {
   for (const auto& p : s["parameters"]) {
     const double swing = p["swing"].is_number() ? p["swing"].get<double>() : NAN;
     char range[96];
-    std::snprintf(range, sizeof range, "%.4g .. %.4g %s", p["low"].get<double>(), p["high"].get<double>(),
-                  p["unit"].get<std::string>().c_str());
+    const std::string range_unit = p["unit"].get<std::string>();  // "1": dimensionless, no unit shown
+    std::snprintf(range, sizeof range, "%.4g .. %.4g%s%s", p["low"].get<double>(), p["high"].get<double>(),
+                  range_unit == "1" || range_unit.empty() ? "" : " ", range_unit == "1" ? "" : range_unit.c_str());
     t.add_row({p["parameter"].get<std::string>(), range, value(p["at_low"], 0), value(p["at_high"], 0),
                time ? fixed(swing * 1e3, 1) : fixed(swing, 1), value(p["at_low"], 1), value(p["at_high"], 1)});
   }

@@ -22,10 +22,15 @@ class Result:
         return self.err.strip().split("\n") if self.err.strip() else []
 
 
+def cli_path():
+    """The binary under test: $HAPTIC_CLI (relative to where pytest started) or the source tree's build."""
+    return os.path.abspath(os.environ.get("HAPTIC_CLI", str(SOURCE_DIR / "build" / "bin" / "haptic")))
+
+
 @pytest.fixture(scope="session")
 def haptic():
     """haptic(ARGS...) -> Result, run from the source tree with the build's plugins."""
-    binary = os.environ.get("HAPTIC_CLI", str(SOURCE_DIR / "build" / "bin" / "haptic"))
+    binary = cli_path()
     if not os.path.exists(binary):
         pytest.fail(f"the haptic CLI is not at {binary} (set HAPTIC_CLI)")
     env = dict(os.environ, HAPTIC_PLUGIN_PATH="")
@@ -39,7 +44,7 @@ def haptic():
 
 def build_dir():
     """The build tree of the binary under test (its bin/haptic's parent's parent)."""
-    return pathlib.Path(os.environ.get("HAPTIC_CLI", str(SOURCE_DIR / "build" / "bin" / "haptic"))).parents[1]
+    return pathlib.Path(cli_path()).parents[1]
 
 
 def fixture(name):
