@@ -3,11 +3,18 @@
 //               time and the recorder's cost per column of each scene
 //   --servo     real-time period statistics at 1 kHz and 10 kHz
 //   --collision per-tick collision + proxy cost (see docs/collision.md)
+//   --workloads the jobs researchers wait on (scenes/perf/workloads.json), timed
+//               as child processes: wall, CPU, peak memory
 //   --compare   each figure against a saved --json run, as a ratio
+//   --against   the same, against another binary measured in this run (before
+//               and after a change, side by side), with --workloads whether the
+//               two printed the same results
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +24,7 @@
 #include "haptic/bench/perf/simulation_speed.hpp"
 #include "haptic/bench/report/table.hpp"
 #include "haptic/bench/perf/tick_cost.hpp"
+#include "haptic/bench/perf/workloads.hpp"
 #include "haptic/errors.hpp"
 #include "haptic/scene_builder.hpp"
 #include "haptic/simulator.hpp"
@@ -34,9 +42,72 @@ struct Options {
   std::string collision_cases = "scenes/perf/collision_cost.json";
   std::string servo_duration = "10 s";
   double servo_duration_s = 10.0;
+  bool workloads = false;
+  std::string workloads_file = "scenes/perf/workloads.json";
   std::string json;
   std::string compare;  // a saved --json run to print each figure against
+  std::string against;  // another haptic binary, measured in this run
+  std::vector<std::string> arguments;  // this command's own, for --against to run again
 };
+
+std::string this_binary() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+
+// The other binary's figures for the same options: `OTHER perf ... --json`, in this run.
+nlohmann::json measure_other(const Options& o) {
+  std::filesystem::path file = std::filesystem::temp_directory_path() / ("haptic-against-" + std::to_string(getpid()) + ".json");
+  bench::Workload w{"perf", "", o.arguments};
+  w.args.insert(w.args.end(), {"--json", file.string()});
+  bench::run_workload(o.against, w);
+  nlohmann::json figures = read_json_document(file.string(), "the other binary's `haptic perf --json`");
+  std::filesystem::remove(file);
+  return figures;
+}
+
+nlohmann::json workload_figures(const Options& o) {
+  const auto workloads =
+      bench::read_workloads(read_json_document(o.workloads_file, "workloads"), o.workloads_file);
+  const std::string self = this_binary();
+  const bool against = !o.against.empty();
+  std::vector<std::string> header{"workload"};
+  if (against)
+    header.insert(header.end(), {"before s", "after s", "speed-up", "before cpu s", "after cpu s", "before MiB",
+                                 "after MiB", "same results"});
+  else
+    header.insert(header.end(), {"wall s", "cpu s", "MiB"});
+  bench::Table table(header);
+  table.left_align(0);
+  nlohmann::json out = nlohmann::json::array();
+  const auto figures = [](const bench::WorkloadRun& r) {
+    return nlohmann::json{{"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}, {"max_rss_MiB", r.max_rss_MiB}};
+  };
+  for (const auto& w : workloads) {
+    // The other binary first, then this one: each starts with the same files cached.
+    const bench::WorkloadRun before = against ? bench::run_workload(o.against, w) : bench::WorkloadRun{};
+    const bench::WorkloadRun now = bench::run_workload(self, w);
+    nlohmann::json entry = figures(now);
+    entry["name"] = w.name;
+    entry["description"] = w.description;
+    if (against) {
+      const bool same = bench::results_of(before.output) == bench::results_of(now.output);
+      entry["before"] = figures(before);
+      entry["same_results"] = same;
+      table.add_row({w.name, bench::fixed(before.wall_s, 2), bench::fixed(now.wall_s, 2),
+                     bench::fixed(before.wall_s / now.wall_s, 2), bench::fixed(before.cpu_s, 2),
+                     bench::fixed(now.cpu_s, 2), bench::fixed(before.max_rss_MiB, 1),
+                     bench::fixed(now.max_rss_MiB, 1), same ? "yes" : "NO"});
+    } else {
+      table.add_row({w.name, bench::fixed(now.wall_s, 2), bench::fixed(now.cpu_s, 2),
+                     bench::fixed(now.max_rss_MiB, 1)});
+    }
+    out.push_back(entry);
+  }
+  std::printf("Workloads (%s), each a child process: wall and CPU time (all its threads), peak resident memory%s\n%s\n",
+              o.workloads_file.c_str(), against ? ("; before: " + o.against + ", after: this binary").c_str() : "",
+              table.render().c_str());
+  if (against)
+    std::printf("same results: the two printed the same output, the lines with wall times left out\n\n");
+  return out;
+}
 
 // The saved run --compare names, checked before anything is measured.
 nlohmann::json load_base(const Options& o) {
@@ -157,10 +228,50 @@ void setup(CLI::App& app) {
                   "Also print each figure as a ratio against a run saved with --json (same scenes and options)")
       ->type_name("BASE.json");
   cmd->add_option("--plugin-path", o->plugin_paths, "Extra plugin directory")->type_name("DIR");
-  cmd->callback([o] {
+  cmd->add_flag("--workloads", o->workloads,
+                "Time the jobs researchers wait on instead (population benches, Z-width), each a child process");
+  cmd->add_option("--workloads-file", o->workloads_file,
+                  "The workloads --workloads times (default scenes/perf/workloads.json)")
+      ->type_name("FILE");
+  cmd->add_option("--against", o->against,
+                  "Also measure this other haptic binary in the same run and print each figure as a ratio "
+                  "(before/after a change)")
+      ->type_name("OTHER_HAPTIC");
+  cmd->callback([o, cmd] {
+    if (!o->against.empty() && !o->compare.empty())
+      throw Error("--against and --compare: give one (both say what to compare with)");
+    if (!o->against.empty() && !std::filesystem::is_regular_file(o->against))
+      throw Error("--against " + o->against + ": no such binary; nothing was run");
+    if (o->workloads && (o->collision || o->servo))
+      throw Error("--workloads times whole commands; measure --collision or --servo in a run of their own");
+    if (o->workloads && !o->compare.empty())
+      throw Error("--workloads compares with another binary in the same run: use --against OTHER_HAPTIC");
+    if (o->workloads) {
+      prepare_output_file(o->json, "--json");
+      nlohmann::json out{{"kind", bench::kPerfWorkloadsKind}, {"workloads", workload_figures(*o)}};
+      if (!o->json.empty()) std::ofstream(o->json) << out.dump(2) << "\n";
+      return;
+    }
+    // What --against runs again: this command's options without --against and --json.
+    for (const CLI::Option* opt : cmd->get_options()) {
+      const std::string name = opt->get_name();
+      if (opt->count() == 0 || name == "--against" || name == "--json" || name == "--help" || name == "--compare")
+        continue;
+      if (opt->get_type_size() == 0) {
+        o->arguments.push_back(name);
+        continue;
+      }
+      for (const auto& value : opt->results()) {
+        if (!opt->get_lnames().empty()) o->arguments.push_back(name);
+        o->arguments.push_back(value);
+      }
+    }
+    o->arguments.insert(o->arguments.begin(), "perf");
     o->servo_duration_s = quantity_option(o->servo_duration, "s", "--servo-duration");
     prepare_output_file(o->json, "--json");
-    const nlohmann::json base = o->compare.empty() ? nlohmann::json() : load_base(*o);
+    const nlohmann::json base = !o->against.empty() ? measure_other(*o)
+                                : o->compare.empty()  ? nlohmann::json()
+                                                      : load_base(*o);
     SceneOptions scene_options;
     scene_options.plugin_paths = o->plugin_paths;
     PluginRegistry& registry = cli::registry(scene_options);
@@ -177,9 +288,10 @@ void setup(CLI::App& app) {
       if (o->servo) out["servo"] = servo_figures(*o, registry);
     }
     if (!o->json.empty()) std::ofstream(o->json) << out.dump(2) << "\n";
-    if (!o->compare.empty())
-      std::printf("Against %s (now/base; speed-up above 1 is faster)\n%s\n", o->compare.c_str(),
-                  bench::format_comparison(bench::compare_perf(base, out, o->compare)).c_str());
+    const std::string base_name = o->against.empty() ? o->compare : o->against;
+    if (!base_name.empty())
+      std::printf("Against %s (now/base; speed-up above 1 is faster)\n%s\n", base_name.c_str(),
+                  bench::format_comparison(bench::compare_perf(base, out, base_name)).c_str());
   });
 }
 
