@@ -208,6 +208,8 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
   // only ticks where a verdict of the prefix can be the whole run's).
   std::atomic<bool> stop{false};
   bool was_holding = false;
+  int last_segment = -1;
+  bool last_segment_holds = false;
   simulator.observe([&](const Rig&) {
     const TickRecord& r = engine->last();
     const auto contacts = engine->contacts();
@@ -242,7 +244,11 @@ RunOutcome simulate(const Scene& scene, SharedRegistry& shared, bool record_log,
     }
     if (const int segment = simulation->operator_segment(); segment >= 0) {
       tr.operator_segment.push_back(segment);
-      const bool holding = out.context.hold_segments.count(segment) > 0;
+      if (segment != last_segment) {  // looked up once per segment, not once per tick
+        last_segment = segment;
+        last_segment_holds = out.context.hold_segments.count(segment) > 0;
+      }
+      const bool holding = last_segment_holds;
       if (stop_once_unstable && was_holding && !holding && unstable_before_end(tr, out.context, mo))
         stop.store(true, std::memory_order_relaxed);
       was_holding = holding;
