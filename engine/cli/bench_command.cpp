@@ -8,13 +8,19 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <optional>
 #include <thread>
+
+#include <sys/resource.h>
 
 #include "command.hpp"
 #include "haptic/bench/runner/bench_runner.hpp"
 #include "haptic/bench/verdicts/claims.hpp"
 #include "haptic/bench/report/plots.hpp"
 #include "haptic/bench/report/report.hpp"
+#include "haptic/bench/report/report_table.hpp"
+#include "haptic/bench/report/run_spool.hpp"
+#include "haptic/bench/runner/cell_statistics.hpp"
 #include "haptic/bench/runner/run_matrix.hpp"
 #include "haptic/bench/runner/stabilizer_labels.hpp"
 #include "haptic/bench/verdicts/verdict_validation.hpp"
@@ -42,6 +48,7 @@ void setup(CLI::App& app) {
     int operators = 0;
     int jobs = 0;
     bool no_progress = false;
+    bool peak_memory = false;
     std::string merge_out;
     std::string labels_scene;
     std::string scenes_dir = "scenes";
@@ -69,6 +76,8 @@ void setup(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "Run only slice I of N (1 <= I <= N); join slices with `bench merge`")
       ->type_name("I/N");
   cmd->add_flag("--no-progress", o->no_progress, "No progress bar (it is drawn only on a terminal anyway)");
+  cmd->add_flag("--peak-memory", o->peak_memory,
+                "Print the process's peak resident memory after the summary (docs/scaling.md, \"Memory\")");
 
   auto* merge = cmd->add_subcommand("merge", "Join the JSON reports of --shard slices into one report");
   merge->add_option("out", o->merge_out, "Merged report to write")->required();
@@ -153,22 +162,47 @@ void setup(CLI::App& app) {
         plots->add_run(run, scene, outcome);
       };
     }
-    auto records = bench::run_matrix(scenes, matrix, runs, reg, ro);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const nlohmann::json report = bench::make_report(matrix, all.size(), std::move(records), shard);
-
-    std::fputs(bench::report_table(report).c_str(), stdout);
-    if (!shard) {
-      const std::string claims = bench::claims_table(bench::check_claims(scenes, report));
-      if (!claims.empty()) std::printf("Claims of the seed paper vs this benchmark\n%s\n", claims.c_str());
-    }
+    // Each finished run is folded into the table, the cells and the claims,
+    // and spooled to --json, in run order; no run is kept, so that memory
+    // stays flat as the operators grow (docs/scaling.md, "Memory").
+    bench::ReportTable table;
+    bench::CellStatistics cells;
+    std::optional<bench::ClaimCheck> claims;
+    if (!shard) claims.emplace(scenes);
+    std::optional<bench::RunSpool> spool;
+    if (!o->json.empty()) spool.emplace();
+    std::size_t done = 0;
     double simulated = 0;
-    for (const auto& r : report["runs"])
+    bench::run_matrix(scenes, matrix, runs, reg, ro, [&](nlohmann::json&& r) {
+      table.add(r);
+      cells.add(r);
+      if (claims) claims->add(r);
       if (r.contains("duration")) simulated += r["duration"].get<double>();
-    std::printf("%zu runs (%s%zu in the matrix), %.1f s simulated in %.2f s wall on %d thread(s)\n",
-                report["runs"].size(), shard ? ("slice " + o->shard + " of ").c_str() : "", all.size(), simulated,
-                wall, ro.jobs);
-    if (!o->json.empty()) write_json(o->json, report);
+      if (spool) spool->add(r);
+      ++done;
+    });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::fputs(table.render().c_str(), stdout);
+    if (claims) {
+      const std::string text = bench::claims_table(claims->results());
+      if (!text.empty()) std::printf("Claims of the seed paper vs this benchmark\n%s\n", text.c_str());
+    }
+    std::printf("%zu runs (%s%zu in the matrix), %.1f s simulated in %.2f s wall on %d thread(s)\n", done,
+                shard ? ("slice " + o->shard + " of ").c_str() : "", all.size(), simulated, wall, ro.jobs);
+    if (spool) {
+      std::ofstream out(o->json);
+      if (!out) throw Error("cannot write " + o->json);
+      spool->write(out, bench::report_head(matrix, all.size(), cells.to_json(), shard));
+      out << "\n";
+      if (!out.flush()) throw Error("cannot write " + o->json);
+    }
+    if (o->peak_memory) {
+      // The process's peak resident set (Linux: KiB), the figure of docs/scaling.md, "Memory".
+      rusage usage{};
+      getrusage(RUSAGE_SELF, &usage);
+      std::printf("peak resident memory: %.1f MiB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+    }
     if (plots) {
       const auto drawing = std::chrono::steady_clock::now();
       const auto files = plots->draw(ro.jobs);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "haptic/bench/metrics/early_verdict.hpp"
+#include "haptic/bench/runner/in_order.hpp"
 #include "haptic/bench/runner/parallel_for.hpp"
 #include "haptic/bench/report/progress_bar.hpp"
 #include "haptic/bench/runner/stabilizer_labels.hpp"
@@ -362,14 +363,25 @@ std::string run_stem(const RunSpec& run, const Scene& scene) {
 std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, const std::vector<SceneMatrix>& matrix,
                                        const std::vector<RunSpec>& runs, PluginRegistry& registry,
                                        const RunnerOptions& options) {
+  std::vector<nlohmann::json> records;
+  records.reserve(runs.size());
+  run_matrix(scenes, matrix, runs, registry, options,
+             [&records](nlohmann::json&& record) { records.push_back(std::move(record)); });
+  return records;
+}
+
+void run_matrix(const std::vector<BenchScene>& scenes, const std::vector<SceneMatrix>& matrix,
+                const std::vector<RunSpec>& runs, PluginRegistry& registry, const RunnerOptions& options,
+                const std::function<void(nlohmann::json&&)>& consumer) {
   SharedRegistry shared{registry, {}};
-  std::vector<nlohmann::json> records(runs.size());
+  InOrder<nlohmann::json> in_order(consumer);
   ProgressBar progress(runs.size(), "bench", options.progress);
   std::mutex notes_mutex;
   std::vector<std::string> notes_printed;
   parallel_for(runs.size(), options.jobs, [&](std::size_t i) {
       const RunSpec& run = runs[i];
       const SceneMatrix& m = matrix[run.scene];
+      nlohmann::json record;
       try {
         std::vector<std::string> dropped;
         const Scene scene = scene_for_run(scenes[run.scene].scene, run, m.settings, shared, &dropped);
@@ -386,14 +398,14 @@ std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, co
           }
         }
         RunOutcome outcome = simulate(scene, shared, !options.csv_dir.empty(), options.metrics);
-        records[i] = run_record(run, scene, outcome);
+        record = run_record(run, scene, outcome);
         if (outcome.recorder) outcome.recorder->write_csv(options.csv_dir / (run_stem(run, scene) + ".csv"));
         if (options.on_run) options.on_run(run, scene, outcome);
         recycle(std::move(outcome));
       } catch (const std::exception& e) {
         // Keyed like a run that worked, so that it lands in its own cell.
         const Scene& base = scenes[run.scene].scene;
-        records[i] = {{"run_index", run.index},
+        record = {{"run_index", run.index},
                       {"scene", base.name},
                       {"stabilizer", run.stabilizer},
                       {"desired_stiffness", number_or_null(desired_stiffness(run, base))},
@@ -402,10 +414,11 @@ std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes, co
                       {"operator_sample", run.operator_sample},
                       {"error", e.what()}};
       }
+      // Outside the try: an error of the consumer is the bench's, not this run's.
+      in_order.deliver(i, std::move(record));
       progress.advance();
   });
   progress.finish();
-  return records;
 }
 
 }  // namespace haptic::bench

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <exception>
+#include <memory>
+#include <optional>
 #include <set>
 
 #include "haptic/bench/report/table.hpp"
@@ -57,12 +60,21 @@ std::string stability_text(const json& run) {
   return s;
 }
 
+}  // namespace
+
+// A row as the checks read it (named, not in the anonymous namespace: a
+// member of ClaimCheck's rows, which have external linkage).
+namespace claims_detail {
 struct Row {
-  const json* row;
+  const nlohmann::json* row;
   std::string where;
   const ClaimDefinition* def;
   std::string metric, unit;
 };
+}  // namespace claims_detail
+
+namespace {
+using claims_detail::Row;
 
 // How far a value is from meeting a numeric row: >= 0 meets it.
 double margin(const Row& r, double value) {
@@ -147,149 +159,224 @@ bool in_cell(const json& run, const std::string& scene, const std::string& stabi
          std::abs(run["desired_stiffness"].get<double>() - k) <= 1e-9 * k;
 }
 
-// The scene's own hand among a cell's runs: operator sample 0, its first seed.
-const json* own_hand(const std::vector<const json*>& cell) {
-  const json* own = nullptr;
-  for (const json* r : cell)
-    if (r->value("operator_sample", 0) == 0 &&
-        (!own || (*r)["seed"].get<std::uint64_t>() < (*own)["seed"].get<std::uint64_t>()))
-      own = r;
-  return own;
-}
-
 // The hand of a run, across stabilizers and stiffnesses: (operator sample, seed).
 std::pair<int, std::uint64_t> hand_of(const json& run) {
   return {run.value("operator_sample", 0), run["seed"].get<std::uint64_t>()};
 }
 
-// §IX: the stabilizers that display >= t on both measures, stably, per hand.
-void check_only_family(const BenchScene& b, const json& report, const Row& r, ClaimResult& out) {
-  const json& c = *r.row;
-  const double t = si(field(c, "at_least", r.where), r.where + ".at_least");
+}  // namespace
+
+// One "_claims" row, folded one run at a time. What it keeps does not grow
+// with the cell's runs but for §IX's two flags per hand: the counts, and two
+// records: the cell's first run and its own-hand candidate (operator sample
+// 0, the smallest seed so far). The first error is kept and thrown by
+// result(), in row order, as a batch check over every run would throw it.
+struct ClaimCheck::RowCheck {
+  const BenchScene* b = nullptr;
+  std::exception_ptr failed;
+  claims_detail::Row r{};
+  ClaimResult out;
+  bool from_scene = false;
+  // only_family (§IX): per hand whether a stabilizer in the family and one
+  // outside it display the figure; the own hand (the smallest) by name.
+  double t = kNaN;
   std::set<std::string> family;
-  for (const auto& f : field(c, "family", r.where)) family.insert(f.get<std::string>());
-  // hand -> stabilizers that display >= t at some K >= t.
-  std::map<std::pair<int, std::uint64_t>, std::set<std::string>> displays;
-  std::set<std::pair<int, std::uint64_t>> hands;
-  for (const auto& run : report["runs"]) {
-    if (run.value("scene", "") != b.scene.name || run.contains("error") || !run["desired_stiffness"].is_number() ||
+  struct Displays {
+    bool inside = false, outside = false;
+  };
+  std::map<std::pair<int, std::uint64_t>, Displays> hands;
+  std::pair<int, std::uint64_t> own_hand{};
+  std::set<std::string> own_names;
+  // The other tests.
+  std::optional<json> first, own;
+  std::string key;  // ranked: the per-object field
+  double weber = kNaN;
+
+  RowCheck(const BenchScene& scene, const json& c, std::size_t index) : b(&scene) {
+    try {
+      start(c, index);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  }
+
+  void start(const json& c, std::size_t index) {
+    const std::string where = b->file.generic_string() + ": _claims." + std::to_string(index);
+    out.row_index = index;
+    out.row = c;
+    if (!c.is_object() || !c.contains("definition") || !c["definition"].is_string())
+      throw Error(where + ": a claim names its \"definition\" (`haptic claims definitions` lists them)");
+    r = Row{&out.row, where, &claim_definition(c["definition"].get<std::string>(), where + ".definition"),
+            c.value("metric", std::string()), c.value("unit", std::string())};
+    if (r.metric.empty()) r.metric = r.def->metric;
+    out.scene = b->scene.name;
+    out.definition = r.def;
+    out.paper = c.value("paper", "");
+    out.stabilizer = c.value("stabilizer", "");
+    from_scene = c.contains("stiffness") && c["stiffness"] == "scene";
+    if (c.contains("stiffness") && !from_scene) out.stiffness = si(c["stiffness"], where + ".stiffness");
+    const std::string cell_name =
+        out.stabilizer + (from_scene ? "" : std::isnan(out.stiffness) ? "" : " " + show(out.stiffness, "N/mm"));
+    out.label = c.value("claim", (cell_name.empty() ? "" : cell_name + ": ") + r.def->title);
+    if (r.def->test == ClaimTest::only_family) {
+      t = si(field(c, "at_least", r.where), r.where + ".at_least");
+      for (const auto& f : field(c, "family", r.where)) family.insert(f.get<std::string>());
+    }
+  }
+
+  void add(const json& run) {
+    if (failed) return;
+    try {
+      if (r.def->test == ClaimTest::only_family) add_to_family(run);
+      else add_to_cell(run);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  }
+
+  // §IX: the stabilizers that display >= t on both measures, stably, per hand.
+  void add_to_family(const json& run) {
+    if (run.value("scene", "") != b->scene.name || run.contains("error") || !run["desired_stiffness"].is_number() ||
         run["desired_stiffness"].get<double>() < t * (1 - 1e-9))
-      continue;
-    hands.insert(hand_of(run));
+      return;
+    const auto hand = hand_of(run);
+    const bool first_hand = hands.empty();
+    auto& d = hands[hand];
+    // Ordered by (operator sample, seed): the smallest is the scene's own hand.
+    if (first_hand || hand < own_hand) {
+      own_hand = hand;
+      own_names.clear();
+    }
     // A relative 1e-6 for rounding: a 3 N/mm spring measures 2999.9999999999995 N/m.
     const double at_least = t * (1 - 1e-6);
     if (run.value("stable", false) && within_limits(run) && number(run, "first_touch_rate_hardness") >= at_least &&
-        number(run, "displayed_stiffness") >= at_least)
-      displays[hand_of(run)].insert(run["stabilizer"].get<std::string>());
+        number(run, "displayed_stiffness") >= at_least) {
+      const std::string s = run["stabilizer"].get<std::string>();
+      (family.count(s) ? d.inside : d.outside) = true;
+      if (hand == own_hand) own_names.insert(s);
+    }
   }
-  out.found = !hands.empty();
-  if (!out.found) return;
-  const auto holds = [&](const std::pair<int, std::uint64_t>& hand) {
-    const auto& d = displays[hand];
-    return !d.empty() && std::all_of(d.begin(), d.end(), [&](const std::string& s) { return family.count(s) > 0; });
-  };
-  for (const auto& h : hands) {
+  void add_to_cell(const json& run) {
+    if (!in_cell(run, b->scene.name, out.stabilizer, out.stiffness, from_scene)) return;
+    if (!first) {
+      first = run;
+      if (r.def->test == ClaimTest::ranked) {
+        key = r.metric.rfind("objects.", 0) == 0 ? r.metric.substr(8) : r.metric;
+        weber = out.row.value("weber_fraction", kStiffnessWeberFraction);
+      }
+    }
     ++out.runs;
-    out.holds += holds(h);
+    // The scene's own hand among the cell's runs: operator sample 0, its first seed.
+    if (run.value("operator_sample", 0) == 0 &&
+        (!own || run["seed"].get<std::uint64_t>() < (*own)["seed"].get<std::uint64_t>()))
+      own = run;
+    switch (r.def->test) {
+      case ClaimTest::stable:
+      case ClaimTest::unstable:
+        out.holds += holds_stability(run);
+        break;
+      case ClaimTest::ranked:
+        out.holds += ranking(run, key, weber).told_apart;
+        break;
+      default:
+        out.holds += meets(r, number(run, r.metric));
+        break;
+    }
   }
-  const auto own = *hands.begin();  // ordered by (operator sample, seed): the scene's own hand first
-  out.agrees = holds(own);
-  // Closer to holding: fewer stabilizers outside the family display it, and some in it do.
-  const auto& d = displays[own];
-  out.score = -static_cast<double>(std::count_if(d.begin(), d.end(), [&](const std::string& s) { return !family.count(s); })) -
-              (std::any_of(d.begin(), d.end(), [&](const std::string& s) { return family.count(s) > 0; }) ? 0.0 : 1.0);
-  std::string names;
-  for (const auto& s : displays[own]) names += (names.empty() ? "" : ", ") + s;
-  out.measured = names.empty() ? "none displays" : names;
-  out.detail = "stably displaying first-touch H_R and k_d >= " + show(t, "N/mm") + " (the scene's own hand): " +
-               (names.empty() ? "none" : names);
+
+  bool holds_stability(const json& run) const {
+    return r.def->test == ClaimTest::stable ? run.value("stable", false) && within_limits(run)
+                                            : !run.value("stable", false);
+  }
+
+  ClaimResult result() const {
+    if (failed) std::rethrow_exception(failed);
+    ClaimResult res = out;
+    if (r.def->test == ClaimTest::only_family) {
+      finish_family(res);
+      if (!res.found) res.measured = "(not run)";
+      return res;
+    }
+    res.found = res.runs > 0;
+    if (!res.found) {
+      res.measured = "(not run)";
+      return res;
+    }
+    const json& mine = own ? *own : *first;
+    switch (r.def->test) {
+      case ClaimTest::stable:
+      case ClaimTest::unstable:
+        res.agrees = holds_stability(mine);
+        res.score = res.agrees ? 0.0 : -1.0;
+        res.measured = stability_text(mine);
+        res.detail = mine.value("stability_reason", "");
+        break;
+      case ClaimTest::ranked: {
+        const Ranking own_ranking = ranking(mine, key, weber);
+        res.agrees = own_ranking.told_apart;
+        res.score = std::isnan(own_ranking.smallest_step) ? -std::numeric_limits<double>::infinity()
+                                                          : own_ranking.smallest_step - (1.0 + weber);
+        res.measured = ranking_text(own_ranking, r.unit, weber);
+        for (double v : own_ranking.values) res.detail += (res.detail.empty() ? "" : " < ") + show(v, r.unit);
+        break;
+      }
+      default: {
+        const double value = number(mine, r.metric);
+        res.agrees = meets(r, value);
+        res.score = margin(r, value);
+        res.measured = r.metric == "cycles_to_converge" && std::isnan(value) ? "never" : show(value, r.unit);
+        if (mine.contains("null_reasons") && mine["null_reasons"].contains(r.metric))
+          res.detail = mine["null_reasons"][r.metric].get<std::string>();
+        break;
+      }
+    }
+    return res;
+  }
+
+  void finish_family(ClaimResult& res) const {
+    res.found = !hands.empty();
+    if (!res.found) return;
+    const auto holds = [](const Displays& d) { return (d.inside || d.outside) && !d.outside; };
+    for (const auto& [hand, d] : hands) {
+      ++res.runs;
+      res.holds += holds(d);
+    }
+    res.agrees = holds(hands.begin()->second);
+    // Closer to holding: fewer stabilizers outside the family display it, and some in it do.
+    const auto& d = own_names;
+    res.score =
+        -static_cast<double>(std::count_if(d.begin(), d.end(), [&](const std::string& s) { return !family.count(s); })) -
+        (std::any_of(d.begin(), d.end(), [&](const std::string& s) { return family.count(s) > 0; }) ? 0.0 : 1.0);
+    std::string names;
+    for (const auto& s : d) names += (names.empty() ? "" : ", ") + s;
+    res.measured = names.empty() ? "none displays" : names;
+    res.detail = "stably displaying first-touch H_R and k_d >= " + show(t, "N/mm") + " (the scene's own hand): " +
+                 (names.empty() ? "none" : names);
+  }
+};
+
+ClaimCheck::ClaimCheck(const std::vector<BenchScene>& scenes) {
+  for (const auto& b : scenes)
+    for (std::size_t i = 0; i < b.claims.size(); ++i) rows_.push_back(std::make_unique<RowCheck>(b, b.claims[i], i));
+}
+ClaimCheck::~ClaimCheck() = default;
+ClaimCheck::ClaimCheck(ClaimCheck&&) noexcept = default;
+ClaimCheck& ClaimCheck::operator=(ClaimCheck&&) noexcept = default;
+
+void ClaimCheck::add(const nlohmann::json& run) {
+  for (auto& row : rows_) row->add(run);
 }
 
-ClaimResult check_row(const BenchScene& b, const json& report, const json& c, std::size_t index) {
-  const std::string where = b.file.generic_string() + ": _claims." + std::to_string(index);
-  if (!c.is_object() || !c.contains("definition") || !c["definition"].is_string())
-    throw Error(where + ": a claim names its \"definition\" (`haptic claims definitions` lists them)");
-  Row r{&c, where, &claim_definition(c["definition"].get<std::string>(), where + ".definition"),
-        c.value("metric", std::string()), c.value("unit", std::string())};
-  if (r.metric.empty()) r.metric = r.def->metric;
-  ClaimResult out;
-  out.scene = b.scene.name;
-  out.definition = r.def;
-  out.row = c;
-  out.paper = c.value("paper", "");
-  out.stabilizer = c.value("stabilizer", "");
-  const bool from_scene = c.contains("stiffness") && c["stiffness"] == "scene";
-  if (c.contains("stiffness") && !from_scene) out.stiffness = si(c["stiffness"], where + ".stiffness");
-  const std::string cell_name =
-      out.stabilizer + (from_scene ? "" : std::isnan(out.stiffness) ? "" : " " + show(out.stiffness, "N/mm"));
-  out.label = c.value("claim", (cell_name.empty() ? "" : cell_name + ": ") + r.def->title);
-
-  if (r.def->test == ClaimTest::only_family) {
-    check_only_family(b, report, r, out);
-    if (!out.found) out.measured = "(not run)";
-    return out;
-  }
-  std::vector<const json*> cell;
-  for (const auto& run : report["runs"])
-    if (in_cell(run, b.scene.name, out.stabilizer, out.stiffness, from_scene)) cell.push_back(&run);
-  out.found = !cell.empty();
-  out.runs = cell.size();
-  if (!out.found) {
-    out.measured = "(not run)";
-    return out;
-  }
-  const json* mine = own_hand(cell);
-  const json& own = mine ? *mine : *cell[0];
-  switch (r.def->test) {
-    case ClaimTest::stable:
-    case ClaimTest::unstable: {
-      const bool want = r.def->test == ClaimTest::stable;
-      const auto holds = [&](const json& run) {
-        return want ? run.value("stable", false) && within_limits(run) : !run.value("stable", false);
-      };
-      for (const json* run : cell) out.holds += holds(*run);
-      out.agrees = holds(own);
-      out.score = out.agrees ? 0.0 : -1.0;
-      out.measured = stability_text(own);
-      out.detail = own.value("stability_reason", "");
-      break;
-    }
-    case ClaimTest::ranked: {
-      const std::string key = r.metric.rfind("objects.", 0) == 0 ? r.metric.substr(8) : r.metric;
-      const double weber = c.value("weber_fraction", kStiffnessWeberFraction);
-      for (const json* run : cell) out.holds += ranking(*run, key, weber).told_apart;
-      const Ranking mine = ranking(own, key, weber);
-      out.agrees = mine.told_apart;
-      out.score = std::isnan(mine.smallest_step) ? -std::numeric_limits<double>::infinity()
-                                                 : mine.smallest_step - (1.0 + weber);
-      out.measured = ranking_text(mine, r.unit, weber);
-      for (double v : mine.values) out.detail += (out.detail.empty() ? "" : " < ") + show(v, r.unit);
-      break;
-    }
-    default: {
-      for (const json* run : cell) out.holds += meets(r, number(*run, r.metric));
-      const double value = number(own, r.metric);
-      out.agrees = meets(r, value);
-      out.score = margin(r, value);
-      out.measured = r.metric == "cycles_to_converge" && std::isnan(value) ? "never" : show(value, r.unit);
-      if (own.contains("null_reasons") && own["null_reasons"].contains(r.metric))
-        out.detail = own["null_reasons"][r.metric].get<std::string>();
-      break;
-    }
-  }
+std::vector<ClaimResult> ClaimCheck::results() const {
+  std::vector<ClaimResult> out;
+  for (const auto& row : rows_) out.push_back(row->result());
   return out;
 }
-
-}  // namespace
 
 std::vector<ClaimResult> check_claims(const std::vector<BenchScene>& scenes, const nlohmann::json& report) {
-  std::vector<ClaimResult> out;
-  for (const auto& b : scenes)
-    for (std::size_t i = 0; i < b.claims.size(); ++i) {
-      out.push_back(check_row(b, report, b.claims[i], i));
-      out.back().row_index = i;
-    }
-  return out;
+  ClaimCheck check(scenes);
+  for (const auto& run : report["runs"]) check.add(run);
+  return check.results();
 }
 
 std::string claims_table(const std::vector<ClaimResult>& results) {

@@ -132,6 +132,14 @@ struct RunnerOptions {
 std::vector<nlohmann::json> run_matrix(const std::vector<BenchScene>& scenes,
                                        const std::vector<SceneMatrix>& matrix, const std::vector<RunSpec>& runs,
                                        PluginRegistry& registry, const RunnerOptions& options);
+// The same records handed to `consumer` one at a time in run order (whatever
+// the thread that ran them) as the runs finish, none kept: what a bench of
+// many operators folds into its statistics and spools to its report, so
+// that its memory does not grow with its runs (docs/scaling.md, "Memory").
+// An exception of the consumer stops the bench and is rethrown.
+void run_matrix(const std::vector<BenchScene>& scenes, const std::vector<SceneMatrix>& matrix,
+                const std::vector<RunSpec>& runs, PluginRegistry& registry, const RunnerOptions& options,
+                const std::function<void(nlohmann::json&&)>& consumer);
 
 // The file name stem of a run's CSV log and plot data.
 std::string run_stem(const RunSpec& run, const Scene& scene);

@@ -3,6 +3,8 @@
 // stabilizer x stiffness, over its operator samples and seeds (docs/metrics.md,
 // "Cells").
 #include <cstddef>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -24,5 +26,33 @@ nlohmann::json median_iqr(std::vector<double> values);
 // felt_vibration and energy_generated. Runs with an error are counted in
 // "errors" and left out of the rest.
 nlohmann::json cells(const nlohmann::json& runs);
+
+// The same cells folded one run at a time (cells() is this over every run),
+// for a bench that does not keep its runs: per cell its counts, the failing
+// runs' (sample, seed, kind), and per run only the four doubles whose exact
+// medians and quartiles need every value (32 bytes a run).
+class CellStatistics {
+ public:
+  void add(const nlohmann::json& run);
+  nlohmann::json to_json() const;
+
+ private:
+  struct Failing {
+    int operator_sample;
+    nlohmann::json seed;
+    std::string instability;
+  };
+  struct Cell {
+    std::string scene, stabilizer;
+    nlohmann::json desired_stiffness;
+    bool from_scene = false;
+    std::size_t n = 0, stable = 0, errors = 0;
+    std::vector<Failing> failing;
+    std::map<std::string, std::size_t> kinds;
+    std::vector<double> kd, hr, vib, energy;
+  };
+  std::vector<Cell> cells_;  // in order of first appearance
+  std::map<std::string, std::size_t> index_;
+};
 
 }  // namespace haptic::bench

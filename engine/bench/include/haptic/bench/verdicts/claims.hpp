@@ -16,6 +16,7 @@
 // seeds) for which the claim holds on its own.
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,26 @@ struct ClaimResult {
 
 // Throws Error naming the scene file and the row for a row it cannot read.
 std::vector<ClaimResult> check_claims(const std::vector<BenchScene>& scenes, const nlohmann::json& report);
+
+// The same check folded one run at a time, in run order (check_claims() is
+// this over the report's runs), for a bench that does not keep its runs.
+// Per row it keeps two run records (the cell's first and its own hand) and
+// the counts; a §IX row, two flags per hand. An unreadable row throws from
+// results(), as check_claims() would.
+class ClaimCheck {
+ public:
+  explicit ClaimCheck(const std::vector<BenchScene>& scenes);
+  ~ClaimCheck();
+  ClaimCheck(ClaimCheck&&) noexcept;
+  ClaimCheck& operator=(ClaimCheck&&) noexcept;
+
+  void add(const nlohmann::json& run);
+  std::vector<ClaimResult> results() const;
+
+ private:
+  struct RowCheck;
+  std::vector<std::unique_ptr<RowCheck>> rows_;
+};
 
 // The claim-vs-measurement table, at most 160 columns, with what its columns
 // mean and how many of the claims that were run agree ("" when no scene has claims).
