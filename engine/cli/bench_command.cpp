@@ -145,11 +145,12 @@ void setup(CLI::App& app) {
     const auto& matrix = plan.matrix;
     const auto& all = plan.runs;
     std::optional<bench::Shard> shard;
-    auto runs = all;
+    std::vector<bench::RunSpec> sliced;  // a slice's runs; the whole matrix is not copied
     if (!o->shard.empty()) {
       shard = bench::parse_shard(o->shard);
-      runs = bench::slice(all, *shard);
+      sliced = bench::slice(all, *shard);
     }
+    const auto& runs = shard ? sliced : all;
 
     bench::RunnerOptions ro;
     ro.jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -4,7 +4,9 @@ haptic_add_test(NAME test_bench
           verdicts/test_stability.cpp verdicts/test_verdict_validation.cpp verdicts/test_claims.cpp
           runner/test_runner.cpp runner/test_population.cpp runner/test_zwidth.cpp runner/test_stability_map.cpp
           runner/test_claim_search.cpp runner/test_favourable_scenes.cpp
+          runner/test_in_order.cpp runner/test_cell_statistics.cpp
           report/test_paper_report.cpp report/test_decimate.cpp report/test_slice_merge.cpp
+          report/test_run_spool.cpp report/test_report_table.cpp
           perf/test_soak.cpp perf/test_perf_compare.cpp
           study/test_observer.cpp study/test_study_statistics.cpp
   LIBRARIES haptic::bench

@@ -146,3 +146,39 @@ TEST_CASE("claims: the table fits 160 columns, counts only the claims that were 
   CHECK_THAT(table, Catch::Contains("holds for: the share of the cell's hands and seeds"));
   CHECK_THAT(table, Catch::Contains("unstable: bouncing"));
 }
+
+TEST_CASE("claims: the own hand is the smallest whatever order the runs come in, and a row's error is thrown in row order",
+          "[claims][stream]") {
+  // §IX: the own hand (sample 0) comes last; before it a drawn hand sees the plain spring display 3 N/mm.
+  const json family = json::array({{{"definition", "only_sfa_displays"}, {"family", {"sfa", "esfa"}},
+                                    {"at_least", "3 N/mm"}}});
+  const json shows = {{"first_touch_rate_hardness", 3000.0}, {"displayed_stiffness", 3000.0}};
+  const json runs = json::array({run("none", 3000, 2, shows), run("esfa", 3000, 2, shows), run("esfa", 3000, 1, shows),
+                                 run("esfa", 3000, 0, shows)});
+  json reversed = json::array();
+  for (auto it = runs.rbegin(); it != runs.rend(); ++it) reversed.push_back(*it);
+  for (const json& order : {runs, reversed}) {
+    const auto r = check(family, order);
+    CHECK(r[0].agrees);
+    CHECK(r[0].measured == "esfa");
+    CHECK(r[0].runs == 3);   // hands
+    CHECK(r[0].holds == 2);  // all but sample 2
+  }
+  // A cell's own hand: sample 0 at its smallest seed, however late it comes.
+  const json near = json::array({{{"definition", "first_touch_rate_hardness"}, {"stabilizer", "esfa"},
+                                  {"stiffness", 5000.0}, {"near", "5 N/mm"}}});
+  json late = run("esfa", 5000, 0, {{"first_touch_rate_hardness", 5000.0}});
+  late["seed"] = 1;
+  json early = run("esfa", 5000, 0, {{"first_touch_rate_hardness", 900.0}});
+  early["seed"] = 2;
+  const auto r = check(near, json::array({run("esfa", 5000, 3, {{"first_touch_rate_hardness", 700.0}}), early, late}));
+  CHECK(r[0].agrees);
+  CHECK(r[0].measured == "5e+03");
+  CHECK(r[0].holds == 1);
+  // Row 0 cannot be read only once its cell has a value; row 1 never. Row 0's error is the one thrown.
+  const json rows = json::array({{{"definition", "first_touch_rate_hardness"}, {"stabilizer", "esfa"}, {"stiffness", 5000.0}},
+                                 {{"definition", "no_such_claim"}}});
+  CHECK_THROWS_WITH(check(rows, json::array({run("esfa", 5000, 0, {{"first_touch_rate_hardness", 5000.0}})})),
+                    Catch::Contains("_claims.0.near: required"));
+  CHECK_THROWS_WITH(check(rows, json::array()), Catch::Contains("_claims.1.definition: unknown claim definition"));
+}
