@@ -256,6 +256,7 @@ struct ClaimCheck::RowCheck {
       if (hand == own_hand) own_names.insert(s);
     }
   }
+
   void add_to_cell(const json& run) {
     if (!in_cell(run, b->scene.name, out.stabilizer, out.stiffness, from_scene)) return;
     if (!first) {

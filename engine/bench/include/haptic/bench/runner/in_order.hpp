@@ -3,7 +3,8 @@
 // ...): an item that finishes early waits until those before it have been
 // handed over, so that what the consumer sees, and writes, does not depend
 // on the number of threads. Only the items that finished out of order are
-// held (about the number of threads), never all of them.
+// held: those finished while an earlier one was still running (with runs
+// of like cost, a few per thread), never all of them.
 #include <cstddef>
 #include <functional>
 #include <map>
