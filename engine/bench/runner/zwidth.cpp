@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <numeric>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -67,16 +68,18 @@ SampleRun run_sample(const CellScene& cell, double k, int op, const ZWidthOption
   return r;
 }
 
-// The operator samples 1 .. operators of one stiffness: claimed in order by
-// the cell that asks (and by idle threads once no cell is left to start),
-// read in order by that cell. A sample claimed past the cell's decision is
-// run for nothing and read by no one.
+// The operator samples 1 .. operators of one stiffness, in the search's
+// order (`order[position]` is the sample index, 0-based): claimed position by
+// position by the cell that asks (and by idle threads once no cell is left
+// to start), read in that order by that cell. A sample claimed past the
+// cell's decision is run for nothing and read by no one.
 struct Batch {
   std::shared_ptr<const CellScene> cell;
   double k = 0;
   int count = 0;
+  std::vector<int> order;
   std::atomic<int> next{0};
-  std::vector<SampleRun> results;
+  std::vector<SampleRun> results;  // by position
   std::vector<char> done;
   std::mutex mutex;
   std::condition_variable ready;
@@ -91,7 +94,7 @@ struct HelpBoard {
 };
 
 void run_claimed(Batch& b, int index, const ZWidthOptions& o, SharedRegistry& shared) {
-  SampleRun r = run_sample(*b.cell, b.k, index + 1, o, shared, true);
+  SampleRun r = run_sample(*b.cell, b.k, b.order[static_cast<std::size_t>(index)] + 1, o, shared, true);
   std::lock_guard lock(b.mutex);
   b.results[index] = std::move(r);
   b.done[index] = 1;
@@ -165,6 +168,13 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
       // stiffness and (should the engine fault later) its reason are not, so
       // those are taken from the whole run, run again, where the result reads them.
       const int allowed = o.operators - static_cast<int>(std::ceil(o.min_stable_fraction * o.operators - 1e-9));
+      // Per sample (0-based), the lowest K it was found unstable at so far
+      // (infinity: never): a K reads its samples from the lowest such K up
+      // (ties and the never-failed in index order), the likeliest to fail
+      // first. Whether a K is stable does not depend on the order (all
+      // samples are read when it is, more than `allowed` failures decide
+      // when it is not); a failing K is decided after fewer runs.
+      std::vector<double> failed_at(static_cast<std::size_t>(o.operators), std::numeric_limits<double>::infinity());
       std::vector<double> displayed;  // k_d of the population at the last stable K: K_max's in the end
       std::vector<int> displayed_partial;  // samples of `displayed` stopped early (their k_d is the prefix's)
       double displayed_k = 0;
@@ -178,12 +188,17 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
         int failed = 0;
         first_failure.clear();
         first_failure_partial = false;
-        std::vector<double> kd;
+        std::vector<double> kd(static_cast<std::size_t>(o.operators), std::numeric_limits<double>::quiet_NaN());
         std::vector<int> partial;
         auto b = std::make_shared<Batch>();
         b->cell = cell_scene;
         b->k = k;
         b->count = o.operators;
+        b->order.resize(static_cast<std::size_t>(o.operators));
+        std::iota(b->order.begin(), b->order.end(), 0);
+        std::stable_sort(b->order.begin(), b->order.end(), [&](int x, int y) {
+          return failed_at[static_cast<std::size_t>(x)] < failed_at[static_cast<std::size_t>(y)];
+        });
         b->results.resize(static_cast<std::size_t>(o.operators));
         b->done.assign(static_cast<std::size_t>(o.operators), 0);
         {
@@ -216,7 +231,7 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
               std::lock_guard lock(b->mutex);
               out = std::move(b->results[j]);
             }
-            const int op = j + 1;
+            const int op = b->order[static_cast<std::size_t>(j)] + 1;
             if (out.error) std::rethrow_exception(out.error);
             ++c.runs;
             if (c.device.empty()) {
@@ -227,7 +242,7 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
                                     : to_si(out.device_damping, "N*s/m", "device.damping");
               c.passivity_bound_N_per_m = std::max(0.0, 2.0 * (bm - std::abs(t.damping)) * (1.0 / out.period_s));
             }
-            kd.push_back(out.displayed);
+            kd[static_cast<std::size_t>(op - 1)] = out.displayed;
             if (out.stopped_early) partial.push_back(op);
             if (!out.stable) {
               if (failed == 0) {
@@ -235,6 +250,8 @@ std::vector<ZWidthCell> zwidth(const std::filesystem::path& file, PluginRegistry
                 first_failure_op = op;
                 first_failure_partial = out.stopped_early;
               }
+              double& lowest = failed_at[static_cast<std::size_t>(op - 1)];
+              lowest = std::min(lowest, k);
               if (++failed > allowed) {
                 close();
                 return false;

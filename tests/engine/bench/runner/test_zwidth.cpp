@@ -3,6 +3,7 @@
 // fraction's role, and the search (early stops, helping threads) equal to its definition.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -57,8 +58,9 @@ namespace {
 
 // The search as defined (haptic/bench/runner/zwidth.hpp), one run after the
 // other and every run to its end: bisection in log K of "at most `allowed`
-// of samples 1 .. operators unstable", read in order, stopping at the first
-// sample past `allowed` that fails.
+// of samples 1 .. operators unstable", read from the sample found unstable
+// at the lowest K so far up (ties and samples never found unstable in index
+// order), stopping at the first sample past `allowed` that fails.
 ZWidthCell reference_search(const std::filesystem::path& file, const ZWidthOptions& o) {
   SharedRegistry shared{haptic::test::registry(), {}};
   const haptic::Scene base = haptic::load_scene(file, {});
@@ -66,17 +68,23 @@ ZWidthCell reference_search(const std::filesystem::path& file, const ZWidthOptio
   const int allowed = o.operators - static_cast<int>(std::ceil(o.min_stable_fraction * o.operators - 1e-9));
   std::vector<double> displayed;
   std::string first_failure;
+  // Per sample 1 .. operators (index 0 unused): the lowest K it failed at so far.
+  std::vector<double> failed_at(static_cast<std::size_t>(o.operators) + 1, std::numeric_limits<double>::infinity());
   const auto stable = [&](double k) {
     int failed = 0;
     first_failure.clear();
+    std::vector<std::pair<double, int>> by_failure;
+    for (int op = 1; op <= o.operators; ++op) by_failure.emplace_back(failed_at[static_cast<std::size_t>(op)], op);
+    std::sort(by_failure.begin(), by_failure.end());  // (K, index): ties by index
     std::vector<double> kd;
-    for (int op = 1; op <= o.operators; ++op) {
+    for (const auto& [unused, op] : by_failure) {
       const auto scene = scene_for_run(base, RunSpec{0, 0, o.stabilizers[0], k, 0, op}, o.settings, shared);
       const RunOutcome out = simulate(scene, shared, false, {}, o.duration_s);
       ++c.runs;
       kd.push_back(out.metrics.displayed_stiffness);
       if (!out.metrics.stable) {
         if (failed == 0) first_failure = "operator sample " + std::to_string(op) + ": " + out.metrics.stability_reason;
+        failed_at[static_cast<std::size_t>(op)] = std::min(failed_at[static_cast<std::size_t>(op)], k);
         if (++failed > allowed) return false;
       }
     }

@@ -5,7 +5,9 @@
 // (operator_population.hpp, samples 1 .. operators, presses scaled to each
 // device's continuous force), found by bisection in log K, with the
 // displayed stiffness the population felt there. The stable (K, B) region
-// is the set below K_max(B). A run stops once it is known unstable
+// is the set below K_max(B). A K reads its samples from the one found
+// unstable at the lowest K so far up, so that an unstable K is decided
+// after fewer runs (the verdicts do not depend on the order). A run stops once it is known unstable
 // (early_verdict.hpp) and idle threads run the next samples of the searches
 // still going; neither changes a figure or the runs counted.
 #include <cstdint>
@@ -48,7 +50,7 @@ struct ZWidthCell {
   // Displayed stiffness over the population at K_max: median and quartiles (NaN when none).
   double displayed_median_N_per_m = 0, displayed_q1_N_per_m = 0, displayed_q3_N_per_m = 0;
   int runs = 0;
-  std::string note;  // why the first unstable K was unstable (its first failing operator sample)
+  std::string note;  // why the bracket's unstable end was unstable (its first failing sample, in the reading order)
 };
 
 std::vector<ZWidthCell> zwidth(const std::filesystem::path& scene, PluginRegistry& registry,
