@@ -34,6 +34,23 @@ void AabbTree::build(const std::vector<Eigen::AlignedBox3d>& boxes, std::vector<
   build_range(boxes, centroids, order, 0, int(boxes.size()), std::max(1, leaf_size), 1);
 }
 
+std::uint32_t AabbTree::local_root(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double slack) const noexcept {
+  // Whether the node's box comes within slack of [lo, hi].
+  auto near = [&](const Node& n) {
+    for (int i = 0; i < 3; ++i)
+      if (double(n.hi[i]) < lo[i] - slack || double(n.lo[i]) > hi[i] + slack) return false;
+    return true;
+  };
+  if (nodes_.empty() || !near(nodes_[0])) return kNone;
+  std::uint32_t i = 0;
+  while (nodes_[i].count == 0) {
+    const bool l = near(nodes_[i + 1]), r = near(nodes_[nodes_[i].index]);
+    if (l == r) break;  // a choice (or nothing below: the queries stop here too)
+    i = l ? i + 1 : nodes_[i].index;
+  }
+  return i;
+}
+
 std::uint32_t AabbTree::build_range(const std::vector<Eigen::AlignedBox3d>& boxes,
                                     const std::vector<Eigen::Vector3d>& centroids, std::vector<int>& order,
                                     int begin, int end, int leaf_size, int level) {

@@ -32,6 +32,26 @@ class AabbTree {
   void segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv_u, double& t_max,
                      Visit&& visit) const noexcept;
 
+  // segment_query over boxes that were grown by `grow` (m) around their items,
+  // also skipping every node whose core box (shrunk back by grow) lies
+  // farther than `reach` (m) from the box of the segment's part [0, t_max):
+  // no item in it can come within reach of the segment. Pruning only: the
+  // leaves it still visits are visited in the order, and with the t_max,
+  // that segment_query visits them (a skipped subtree would only have held
+  // items the caller rejects, which leave t_max as it is).
+  template <class Visit>
+  void grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv_u, const Eigen::Vector3d& u,
+                           double grow, double reach, double& t_max, Visit&& visit,
+                           std::uint32_t start = 0) const noexcept;
+
+  // The node where every segment_query (or grown_segment_query) of a segment
+  // inside the box [lo, hi] first has a choice to make: above it, the other
+  // child's box is at least `slack` (m) from [lo, hi], so those queries
+  // descend to it and stack nothing; starting there visits the same leaves in
+  // the same order. kNone when the root's box misses [lo, hi].
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::uint32_t local_root(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double slack) const noexcept;
+
   // Calls visit(item) for every leaf item whose leaf box overlaps [lo, hi]
   // (a superset of the items whose own boxes do; the caller filters).
   template <class Visit>
@@ -71,6 +91,12 @@ class AabbTree {
   }
   template <class Key, class Visit>
   void best_first(double& bound, Key&& key, Visit&& visit) const noexcept;
+  // best_first with key() answering kMiss, kHit or kPruned (the node would be
+  // visited, but nothing in it can lower the bound): pruned nodes keep their
+  // place in the order and are never entered.
+  static constexpr int kMiss = 0, kHit = 1, kPruned = 2;
+  template <class Key, class Visit>
+  void best_first_pruned(double& bound, Key&& key, Visit&& visit, std::uint32_t start) const noexcept;
   std::uint32_t build_range(const std::vector<Eigen::AlignedBox3d>& boxes,
                             const std::vector<Eigen::Vector3d>& centroids, std::vector<int>& order,
                             int begin, int end, int leaf_size, int level);
@@ -131,6 +157,89 @@ void AabbTree::best_first(double& bound, Key&& key, Visit&& visit) const noexcep
       }
     }
   }
+}
+
+template <class Key, class Visit>
+void AabbTree::best_first_pruned(double& bound, Key&& key, Visit&& visit, std::uint32_t start) const noexcept {
+  if (nodes_.empty() || start == kNone) return;
+  struct Entry {
+    std::uint32_t node;
+    double key;
+  };
+  Entry stack[96];
+  int sp = 0;
+  double k;
+  if (key(nodes_[start], bound, k) != kHit) return;
+  std::uint32_t i = start;
+  for (;;) {
+    const Node& n = nodes_[i];
+    bool next = false;
+    if (n.count > 0) {
+      visit(n.index, n.count, bound);
+    } else {
+      const std::uint32_t l = i + 1, r = n.index;
+      double kl, kr;
+      const int sl = key(nodes_[l], bound, kl);
+      const int sr = key(nodes_[r], bound, kr);
+      if (sl != kMiss && sr != kMiss) {
+        // best_first goes to the nearer child and stacks the other.
+        const bool left = kl <= kr;
+        const std::uint32_t near = left ? l : r, far = left ? r : l;
+        const int sn = left ? sl : sr, sf = left ? sr : sl;
+        const double kf = left ? kr : kl;
+        if (sn == kHit) {
+          if (sf == kHit) stack[sp++] = {far, kf};
+          i = near;
+          next = true;
+        } else if (sf == kHit && kf < bound) {
+          // Popped right after the nearer subtree, which leaves the bound as it is.
+          i = far;
+          next = true;
+        }
+      } else if (sl == kHit || sr == kHit) {
+        i = sl == kHit ? l : r;
+        next = true;
+      }
+    }
+    if (next) continue;
+    for (;;) {
+      if (sp == 0) return;
+      const Entry e = stack[--sp];
+      if (e.key < bound) {
+        i = e.node;
+        break;
+      }
+    }
+  }
+}
+
+template <class Visit>
+void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& inv, const Eigen::Vector3d& u,
+                                   double grow, double reach, double& t_max, Visit&& visit,
+                                   std::uint32_t start) const noexcept {
+  const double reach2 = reach * reach;
+  best_first_pruned(
+      t_max,
+      [&](const Node& n, double bound, double& t) {
+        // A start inside the box is entered at t = 0, as enter() finds.
+        if (a[0] >= double(n.lo[0]) && a[0] <= double(n.hi[0]) && a[1] >= double(n.lo[1]) &&
+            a[1] <= double(n.hi[1]) && a[2] >= double(n.lo[2]) && a[2] <= double(n.hi[2])) {
+          t = 0.0;
+        } else if (!enter(n, a, inv, bound, t)) {
+          return kMiss;
+        }
+        // Squared distance between the segment's box and the node's core box.
+        double g2 = 0.0;
+        for (int i = 0; i < 3; ++i) {
+          const double b = a[i] + bound * u[i];
+          const double smin = a[i] < b ? a[i] : b, smax = a[i] < b ? b : a[i];
+          const double below = double(n.lo[i]) + grow - smax, above = smin - (double(n.hi[i]) - grow);
+          const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+          g2 += g * g;
+        }
+        return g2 > reach2 ? kPruned : kHit;
+      },
+      visit, start);
 }
 
 template <class Visit>

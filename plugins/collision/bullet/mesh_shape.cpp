@@ -26,6 +26,12 @@ constexpr double kSliver = 1e-12;
 // Vertices closer than this fraction of the mesh size are welded (topology only).
 constexpr double kWeldFraction = 1e-9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Tree start nodes (r > 0): the box around a segment is grown by this times
+// r, and other boxes must stay kStartSlack (m) clear of it, far above the
+// rounding of the slab test.
+constexpr double kStartRoom = 0.3;
+constexpr double kStartSlack = 1e-9;
+
 }  // namespace
 
 MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool bullet_tree, double probe_radius_m)
@@ -75,6 +81,7 @@ MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool 
     all.extend(box);
   }
   if (tris.empty()) throw std::invalid_argument("every triangle of the mesh is degenerate");
+  if (r_ > 0.0) planes_.reset(tris.size());
   bounds_.min = all.min();
   bounds_.max = all.max();
   bounds_.unbounded = false;
@@ -209,8 +216,22 @@ double MeshShape::distance(std::size_t k, const Eigen::Vector3d& x, Eigen::Vecto
   return std::sqrt(best2);
 }
 
-bool MeshShape::grown_crosses(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
-                              double& best, GrownHit& h) const noexcept {
+bool MeshShape::grown_crosses_near(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
+                                   double& best, GrownHit& h) const noexcept {
+  bool measured = false;
+  const bool hit = grown_crosses_exact(k, a, u, len, best, h, measured);
+  if (!measured && prune_) {
+    // Rejected before any exact distance: take a plane at the start, so the
+    // next queries nearby reject this triangle at once.
+    Eigen::Vector3d c;
+    int region;
+    refresh_plane(k, a, c, distance(k, a, c, region));
+  }
+  return hit;
+}
+
+bool MeshShape::grown_crosses_exact(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
+                                    double& best, GrownHit& h, bool& measured) const noexcept {
   const Triangle& tri = triangles_[k];
   // The grown triangle lies within the slab |n . x - d| <= r: start there.
   const double s0 = tri.n.dot(a) - tri.d, su = tri.n.dot(u);
@@ -243,7 +264,14 @@ bool MeshShape::grown_crosses(std::size_t k, const Eigen::Vector3d& a, const Eig
   double t;
   Eigen::Vector3d c;
   int region;
-  auto dist = [&](const Eigen::Vector3d& x, Eigen::Vector3d& ck) noexcept { return distance(k, x, ck, region); };
+  auto dist = [&](const Eigen::Vector3d& x, Eigen::Vector3d& ck) noexcept {
+    const double d = distance(k, x, ck, region);
+    if (!measured) {
+      if (prune_) refresh_plane(k, x, ck, d);
+      measured = true;
+    }
+    return d;
+  };
   if (!grown_entry(dist, a, u, r_, t0, best, t, c)) return false;
   best = t;
   h.k = int(k);
@@ -356,14 +384,34 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
   } else {
     const Eigen::Vector3d inv = safe_inverse(b - a), u = b - a;
     const double len = u.norm();
-    tree_.segment_query(a, inv, best, [&](std::uint32_t first, std::uint32_t count, double& t_best) {
+    auto leaf = [&](std::uint32_t first, std::uint32_t count, double& t_best) {
       for (std::uint32_t k = first; k < first + count; ++k)
         if (grown_crosses(k, a, u, len, t_best, g)) found = int(k);
-    });
+    };
+    // The tree's boxes are grown by r; a node whose triangles all lie farther
+    // than r from the segment is skipped.
+    if (prune_) {
+      tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best, leaf, start_node(a, a + t_max * u));
+    } else {
+      tree_.segment_query(a, inv, best, leaf);
+    }
   }
   if (found < 0) return false;
   finish_grown(a, b, best, g, hit);
   return true;
+}
+
+std::uint32_t MeshShape::start_node(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const noexcept {
+  const Eigen::Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  for (const StartNode& s : starts_)
+    if ((s.lo.array() <= lo.array()).all() && (hi.array() <= s.hi.array()).all()) return s.node;
+  // A new box around the segment, with room for the next ticks' segments.
+  StartNode& s = starts_[next_start_];
+  next_start_ ^= 1;
+  s.lo = lo.array() - kStartRoom * r_;
+  s.hi = hi.array() + kStartRoom * r_;
+  s.node = tree_.local_root(s.lo, s.hi, kStartSlack);
+  return s.node;
 }
 
 bool MeshShape::intersect_near(int feature, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t_max,
@@ -450,8 +498,15 @@ bool MeshShape::nearest(const Eigen::Vector3d& x, double max_d, int hint, int& k
                         double& d, bool any) const noexcept {
   double best2 = max_d * max_d;
   k = -1;
+  const bool planes = prune_ && !planes_.empty();
   auto test = [&](std::size_t j, double& b2) noexcept {
     if (any && k >= 0) return;
+    if (planes) {
+      // Provably not nearer than sqrt(b2) (with a margin, so that a tie the
+      // exact distance would break is still measured).
+      const double lb = planes_.point_bound(j, x) - kPruneMargin;
+      if (lb > 0.0 && lb * lb >= b2) return;
+    }
     if (!spheres_.empty()) {
       // Lower bound from the bounding sphere: |x - centre| - radius.
       const Eigen::Vector4d& sp = spheres_[j];
@@ -461,6 +516,7 @@ bool MeshShape::nearest(const Eigen::Vector3d& x, double max_d, int hint, int& k
     Eigen::Vector3d cj;
     int rj;
     const double dj = distance(j, x, cj, rj);
+    if (planes) refresh_plane(j, x, cj, dj);
     if (dj * dj < b2) {
       b2 = dj * dj;
       k = int(j);

@@ -23,6 +23,7 @@
 #include "aabb_tree.hpp"
 #include "mesh_loader.hpp"
 #include "pose.hpp"
+#include "separating_planes.hpp"
 #include "shape.hpp"
 
 class btTriangleIndexVertexArray;
@@ -45,6 +46,10 @@ class MeshShape final : public Shape {
   bool start_inside(const Eigen::Vector3d& p, SegmentHit& hit) const noexcept override;
   bool convex() const noexcept override { return false; }
   long long triangle_count() const noexcept override { return (long long)(triangles_.size()); }
+
+  // Tests: false searches without the sphere probe's pruning (separating
+  // planes, core boxes), to compare results; both give the same ones.
+  void set_pruning(bool on) noexcept { prune_ = on; }
 
   // Whether the mesh is closed (watertight and consistently wound).
   bool closed() const noexcept { return closed_; }
@@ -69,9 +74,30 @@ class MeshShape final : public Shape {
   };
   // The segment a + t u (len = |u|) against triangle k grown by r: entry t < best.
   bool grown_crosses(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len, double& best,
-                     GrownHit& h) const noexcept;
+                     GrownHit& h) const noexcept {
+    // Out of reach along the whole segment: the exact test would reject it too.
+    if (prune_ && planes_.segment_bound(k, a, u, best) > r_ + kPruneMargin) return false;
+    return grown_crosses_near(k, a, u, len, best, h);
+  }
+
+  // m: a separating plane or a core box rejects only beyond r + this: well
+  // above kEntryTol (how far outside the grown surface an entry is accepted,
+  // 1e-13 m) and the rounding of their dot products (< 1e-14 m for a mesh
+  // within 100 m).
+  static constexpr double kPruneMargin = 1e-10;
 
  private:
+  // grown_crosses past the separating-plane rejection (renews the plane).
+  bool grown_crosses_near(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
+                          double& best, GrownHit& h) const noexcept;
+  // grown_crosses without the separating-plane rejection; `measured` says
+  // whether it computed an exact distance (which then renewed the plane).
+  bool grown_crosses_exact(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
+                           double& best, GrownHit& h, bool& measured) const noexcept;
+  // Renews triangle k's separating plane from x, its nearest point c and d = |x - c|.
+  void refresh_plane(std::size_t k, const Eigen::Vector3d& x, const Eigen::Vector3d& c, double d) const noexcept {
+    planes_.refresh(k, x, c, d, triangles_[k].v0, edges_[k][0], edges_[k][1]);
+  }
   // Nearest point c of triangle k to x and its distance; region 0 = inside
   // the face, 1..3 = on edge region - 1 (edge j joins corners j, j + 1),
   // 4..6 = at corner region - 4.
@@ -113,6 +139,20 @@ class MeshShape final : public Shape {
   // the in-plane distance beyond an edge line is -barycentric * height
   // (r > 0 only).
   std::vector<std::array<double, 3>> heights_;
+  // r > 0: each triangle's last separating plane (see separating_planes.hpp);
+  // renewed by const queries, preallocated.
+  mutable SeparatingPlanes planes_;
+  // r > 0, own tree: where the tree queries of segments inside a box start
+  // (AabbTree::local_root), for the last two boxes (the proxy's slides and
+  // its dives toward the HIP).
+  struct StartNode {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1.0), hi = Eigen::Vector3d::Constant(-1.0);  // empty
+    std::uint32_t node = 0;
+  };
+  mutable StartNode starts_[2];
+  mutable int next_start_ = 0;
+  std::uint32_t start_node(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const noexcept;
+  bool prune_ = true;
   // Neighbourhood of each triangle (own tree only): its box grown by r and a
   // margin, and every triangle whose (grown) box meets that region (CSR
   // lists; an empty list = too many, use the tree). A segment inside the

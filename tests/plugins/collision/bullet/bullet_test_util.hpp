@@ -28,7 +28,9 @@ inline std::size_t approach(CollisionBackend& b, const Eigen::Vector3d& from, co
 
 }  // namespace haptic::test::bullet
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mesh_loader.hpp"
 #include "mesh_shape.hpp"
@@ -80,6 +82,32 @@ inline plugins::bullet::MeshData box_mesh(const Eigen::Vector3d& half) {
   m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
                  {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
   return m;
+}
+
+// Exact distance from x to a triangle (independent of the plugin): the
+// plane if x projects inside, else the nearest of the three edges.
+inline double triangle_distance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c, Eigen::Vector3d& nearest) {
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  const Eigen::Vector3d p = x - n.dot(x - a) * n;
+  const bool inside = (b - a).cross(p - a).dot(n) >= 0 && (c - b).cross(p - b).dot(n) >= 0 &&
+                      (a - c).cross(p - c).dot(n) >= 0;
+  if (inside) {
+    nearest = p;
+    return (x - p).norm();
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d ends[4] = {a, b, c, a};
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d e = ends[i + 1] - ends[i];
+    const double s = std::clamp((x - ends[i]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const Eigen::Vector3d q = ends[i] + s * e;
+    if ((x - q).norm() < best) {
+      best = (x - q).norm();
+      nearest = q;
+    }
+  }
+  return best;
 }
 
 // A backend over meshes built in memory (file loading is tested apart).

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "bullet_test_util.hpp"
@@ -118,32 +119,6 @@ std::unique_ptr<plugins::bullet::GodObjectBackend> hull_backend(const RoundedBox
 RoundedBox tilted_box(double r) {
   return RoundedBox{tilt().toRotationMatrix(), Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(0.02, 0.015, 0.025),
                     r};
-}
-
-// Exact distance from x to a triangle (independent of the plugin): the
-// plane if x projects inside, else the nearest of the three edges.
-double triangle_distance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Eigen::Vector3d& c, Eigen::Vector3d& nearest) {
-  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  const Eigen::Vector3d p = x - n.dot(x - a) * n;
-  const bool inside = (b - a).cross(p - a).dot(n) >= 0 && (c - b).cross(p - b).dot(n) >= 0 &&
-                      (a - c).cross(p - c).dot(n) >= 0;
-  if (inside) {
-    nearest = p;
-    return (x - p).norm();
-  }
-  double best = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d ends[4] = {a, b, c, a};
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d e = ends[i + 1] - ends[i];
-    const double s = std::clamp((x - ends[i]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    const Eigen::Vector3d q = ends[i] + s * e;
-    if ((x - q).norm() < best) {
-      best = (x - q).norm();
-      nearest = q;
-    }
-  }
-  return best;
 }
 
 double mesh_distance(const plugins::bullet::MeshData& m, const Eigen::Vector3d& x, Eigen::Vector3d& nearest) {
@@ -353,6 +328,83 @@ TEST_CASE("sphere probe: on the convex outside of the torus mesh, depth = r - di
       REQUIRE((c[0].normal_world - (h - q).normalized()).norm() < kTol);
     }
   }
+}
+
+TEST_CASE("sphere probe: the pruned search gives the plain search's contacts to the last bit", "[bullet]") {
+  // Separating planes and core boxes only skip triangles the exact test
+  // rejects; the triangles tested are tested in the same order with the same
+  // bounds, so even the ties between neighbours fall the same way. Both
+  // trees, two radii, UV spheres (slivers at the poles) and the torus (concave
+  // inside): a slide 1 mm under the grown surface at 8 cm/s over a pole, a
+  // fast slide in and out of contact, a random walk and a reset inside.
+  const auto torus = plugins::bullet::load_mesh(haptic::test::source_dir() / "scenes" / "meshes" / "torus.obj");
+  const plugins::bullet::MeshData meshes[] = {uv_sphere(0.05, 23, 23), uv_sphere(0.05, 71, 71), torus};
+  auto backend = [&](const plugins::bullet::MeshData& m, bool bullet_tree, double r, bool prune) {
+    auto shape = std::make_unique<plugins::bullet::MeshShape>(plugins::bullet::Pose{}, m, 1.0, bullet_tree, r);
+    shape->set_pruning(prune);
+    std::vector<std::unique_ptr<plugins::bullet::Shape>> shapes;
+    shapes.push_back(std::move(shape));
+    return std::make_unique<plugins::bullet::GodObjectBackend>(std::move(shapes),
+                                                               std::vector<Material>{Material{kK, 0.0, 0.0}});
+  };
+  std::size_t touching = 0, ticks = 0;
+  for (std::size_t m = 0; m < 3; ++m)
+    for (bool bullet_tree : {false, true})
+      for (double r : {0.001, 0.002}) {
+        if (bullet_tree && m == 1) continue;  // Bullet's own tree is slow; the small meshes cover it
+        auto plain = backend(meshes[m], bullet_tree, r, false);
+        auto pruned = backend(meshes[m], bullet_tree, r, true);
+        // A point `depth` under the grown surface in direction `dir`: on the
+        // spheres radially; on the torus (tube 1.5 cm around a 4 cm ring) at
+        // the ring angle of dir and 1.5 times its elevation around the tube,
+        // so the paths also reach the concave inside.
+        auto surface = [&](const Eigen::Vector3d& dir, double depth) -> Eigen::Vector3d {
+          const Eigen::Vector3d d = dir.normalized();
+          if (m != 2) return (0.05 + r - depth) * d;
+          const double u = std::atan2(-d.z(), d.x()), v = 1.5 * std::asin(d.y()), tube = 0.015 + r - depth;
+          const double rho = 0.04 + tube * std::cos(v);
+          return Eigen::Vector3d(rho * std::cos(u), tube * std::sin(v), -rho * std::sin(u));
+        };
+        const Eigen::Vector3d e1 = Eigen::Vector3d(1.0, 0.35, 0.2).normalized();
+        const Eigen::Vector3d e2 = e1.cross(Eigen::Vector3d(0.1, 0.2, 1.0)).normalized();
+        std::vector<Eigen::Vector3d> path;
+        for (int i = 0; i <= 40; ++i) path.push_back(surface(e1, -0.02 * (1.0 - i / 40.0)));
+        for (int i = 0; i < 1500; ++i) {
+          const double a = 1.6 * i / 1500.0;  // 8 cm/s on the sphere, past the tilted circle's top
+          path.push_back(surface(std::cos(a) * e1 + std::sin(a) * e2, 0.001));
+        }
+        for (int i = 0; i < 800; ++i) {
+          const double a = 8.0 * i / 800.0;  // 0.5 m/s, 2.5 mm in and out
+          path.push_back(surface(std::cos(a) * e2 + std::sin(a) * e1.cross(e2), 0.001 + 0.0015 * std::sin(0.05 * i)));
+        }
+        std::mt19937_64 rng(5 + m);
+        std::normal_distribution<double> g(0.0, 1.0);
+        Eigen::Vector3d dir(0.3, 0.8, -0.4);
+        for (int i = 0; i < 800; ++i) {
+          dir = (dir + 0.003 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+          path.push_back(surface(dir, 0.0005 + 0.0005 * std::sin(0.01 * i)));
+        }
+        Contact a[3], b[3];
+        for (std::size_t i = 0; i < path.size(); ++i) {
+          if (i == path.size() - 300) {
+            plain->reset();  // inside (closed meshes push out through the nearest surface)
+            pruned->reset();
+          }
+          const std::size_t na = plain->query(path[i], a), nb = pruned->query(path[i], b);
+          INFO("mesh " << m << " bullet " << bullet_tree << " r " << r << " tick " << i);
+          REQUIRE(na == nb);
+          REQUIRE(plain->proxy_position() == pruned->proxy_position());
+          for (std::size_t k = 0; k < na; ++k) {
+            REQUIRE(a[k].object == b[k].object);
+            REQUIRE(a[k].point_world_m == b[k].point_world_m);
+            REQUIRE(a[k].normal_world == b[k].normal_world);
+            REQUIRE(a[k].depth_m == b[k].depth_m);
+          }
+          touching += na > 0;
+          ++ticks;
+        }
+      }
+  CHECK(touching > ticks / 2);
 }
 
 TEST_CASE("sphere probe: own tree and Bullet's BVH give the same contacts", "[bullet]") {
