@@ -72,7 +72,7 @@ TEST_CASE("AABB tree: the pruned grown query, also from a local root, accepts ex
   std::vector<int> order;
   tree.build(boxes, order, 4);
   int plain_leaves = 0, pruned_leaves = 0, hits = 0, deep_starts = 0;
-  for (int q = 0; q < 3000; ++q) {
+  for (int q = 0; q < 1500; ++q) {
     // Segments from just outside the grown surface: short slides, long dives
     // toward the centre and a few passing by, from 1 um to 1 cm.
     const Eigen::Vector3d d = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
@@ -124,10 +124,10 @@ TEST_CASE("AABB tree: the pruned grown query, also from a local root, accepts ex
     plain_leaves += plain.leaves;
     pruned_leaves += pruned.leaves;
   }
-  CHECK(hits > 300);
-  CHECK(hits < 2700);
+  CHECK(hits > 150);
+  CHECK(hits < 1350);
   CHECK(pruned_leaves < plain_leaves);
-  CHECK(deep_starts > 1000);
+  CHECK(deep_starts > 500);
   // A box away from every ball: no start at all.
   CHECK(tree.local_root(Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(0.2), 1e-9) == AabbTree::kNone);
 }

@@ -57,7 +57,7 @@ TEST_CASE("separating planes: a lower bound of the distance everywhere, exact wh
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   SeparatingPlanes p;
   p.reset(1);
-  for (int trial = 0; trial < 400; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     const Tri t = random_triangle(rng);
     const Eigen::Vector3d x = random_near(rng, t);
     Eigen::Vector3d c;

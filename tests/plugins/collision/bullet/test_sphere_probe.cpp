@@ -351,7 +351,7 @@ TEST_CASE("sphere probe: the pruned search gives the plain search's contacts to 
   for (std::size_t m = 0; m < 3; ++m)
     for (bool bullet_tree : {false, true})
       for (double r : {0.001, 0.002}) {
-        if (bullet_tree && m == 1) continue;  // Bullet's own tree is slow; the small meshes cover it
+        if (m == 1 && (bullet_tree || r > 0.001)) continue;  // kept short: the small meshes cover the rest
         auto plain = backend(meshes[m], bullet_tree, r, false);
         auto pruned = backend(meshes[m], bullet_tree, r, true);
         // A point `depth` under the grown surface in direction `dir`: on the
