@@ -62,6 +62,12 @@ class AabbTree {
   // best_d2 (squared distance, m^2) to the nearest one so far.
   template <class Visit>
   void nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& visit) const noexcept;
+  // nearest_query over boxes grown by `grow` (m) around their items, also
+  // skipping every node whose core box (shrunk back by grow) is surely not
+  // nearer than sqrt(best_d2); the nodes still visited are visited in
+  // nearest_query's order with its bounds.
+  template <class Visit>
+  void grown_nearest_query(const Eigen::Vector3d& x, double grow, double& best_d2, Visit&& visit) const noexcept;
 
   std::size_t node_count() const noexcept { return nodes_.size(); }
   int depth() const noexcept { return depth_; }
@@ -248,6 +254,26 @@ void AabbTree::segment_query(const Eigen::Vector3d& a, const Eigen::Vector3d& in
   best_first(
       t_max, [&](const Node& n, double bound, double& t) { return enter(n, a, inv, bound, t); },
       visit);
+}
+
+template <class Visit>
+void AabbTree::grown_nearest_query(const Eigen::Vector3d& x, double grow, double& best_d2,
+                                   Visit&& visit) const noexcept {
+  best_first_pruned(
+      best_d2,
+      [&](const Node& n, double bound, double& d2) {
+        d2 = box_d2(n, x);
+        if (!(d2 < bound)) return kMiss;
+        double c2 = 0.0;
+        for (int i = 0; i < 3; ++i) {
+          const double lo = double(n.lo[i]) + grow - x[i], hi = x[i] - (double(n.hi[i]) - grow);
+          const double g = lo > 0.0 ? lo : (hi > 0.0 ? hi : 0.0);
+          c2 += g * g;
+        }
+        // Relative and absolute room for the rounding of the items' squared distances.
+        return c2 > bound * (1.0 + 1e-8) + 1e-24 ? kPruned : kHit;
+      },
+      visit, 0);
 }
 
 template <class Visit>

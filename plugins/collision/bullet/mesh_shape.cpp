@@ -535,10 +535,15 @@ bool MeshShape::nearest(const Eigen::Vector3d& x, double max_d, int hint, int& k
       return k >= 0;
     }
   }
-  tree_.nearest_query(x, best2, [&](std::uint32_t first, std::uint32_t count, double& b2) {
+  auto leaf = [&](std::uint32_t first, std::uint32_t count, double& b2) {
     for (std::uint32_t j = first; j < first + count; ++j)
       test(tree_order_.empty() ? std::size_t(j) : std::size_t(tree_order_[j]), b2);
-  });
+  };
+  if (planes) {
+    tree_.grown_nearest_query(x, r_, best2, leaf);  // the tree's boxes are grown by r
+  } else {
+    tree_.nearest_query(x, best2, leaf);
+  }
   return k >= 0;
 }
 

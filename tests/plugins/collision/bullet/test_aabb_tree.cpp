@@ -1,12 +1,15 @@
-// The AABB tree's pruned query for grown items (grown_segment_query)
-// against the plain best-first query and against brute force: small balls
-// on a sphere stand for triangles, grown by a probe radius r. The pruned
-// query must accept the same items with the same entries in the same order
+// The AABB tree's pruned queries for grown items (grown_segment_query,
+// grown_nearest_query) against the plain best-first queries and against
+// brute force: small balls on a sphere stand for triangles, grown by a probe
+// radius r. The pruned queries must accept the same items with the same
+// entries in the same order
 // (so that a caller's ties fall the same way), find the brute-force first
 // entry, and visit fewer leaves; started at a local root (AabbTree::local_root)
 // it must visit the very same leaves.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -130,4 +133,58 @@ TEST_CASE("AABB tree: the pruned grown query, also from a local root, accepts ex
   CHECK(deep_starts > 500);
   // A box away from every ball: no start at all.
   CHECK(tree.local_root(Eigen::Vector3d::Constant(0.1), Eigen::Vector3d::Constant(0.2), 1e-9) == AabbTree::kNone);
+}
+
+TEST_CASE("AABB tree: the pruned grown nearest query finds what the plain one does, in the same order",
+          "[bullet]") {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Ball> balls;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (int i = 0; i < 3000; ++i) {
+    const Ball b{0.02 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), 5e-5 + 4.5e-4 * (0.5 + 0.5 * u(rng))};
+    balls.push_back(b);
+    const Eigen::Vector3d g = Eigen::Vector3d::Constant(b.radius + kR + 1e-9);
+    boxes.emplace_back(b.c - g, b.c + g);
+  }
+  AabbTree tree;
+  std::vector<int> order;
+  tree.build(boxes, order, 4);
+  int plain_leaves = 0, pruned_leaves = 0;
+  for (int q = 0; q < 1500; ++q) {
+    const Eigen::Vector3d x = (0.02 + 3e-3 * u(rng)) * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const double start = q % 3 == 0 ? std::numeric_limits<double>::infinity() : kR * kR;  // any, or within r
+    auto run_nearest = [&](bool pruned, int& leaves) {
+      std::vector<int> accepted;
+      double best = start;
+      auto visit = [&](std::uint32_t first, std::uint32_t count, double& b2) {
+        ++leaves;
+        for (std::uint32_t k = first; k < first + count; ++k) {
+          const Ball& b = balls[std::size_t(order[k])];
+          const double d = std::max(0.0, (x - b.c).norm() - b.radius);
+          if (d * d < b2) {
+            b2 = d * d;
+            accepted.push_back(int(k));
+          }
+        }
+      };
+      if (pruned) {
+        tree.grown_nearest_query(x, kR, best, visit);
+      } else {
+        tree.nearest_query(x, best, visit);
+      }
+      return std::make_pair(accepted, best);
+    };
+    const auto plain = run_nearest(false, plain_leaves);
+    const auto pruned = run_nearest(true, pruned_leaves);
+    REQUIRE(pruned.first == plain.first);
+    REQUIRE(pruned.second == plain.second);
+    double brute = start;
+    for (const Ball& b : balls) {
+      const double d = std::max(0.0, (x - b.c).norm() - b.radius);
+      brute = std::min(brute, d * d);
+    }
+    REQUIRE(pruned.second == brute);
+  }
+  CHECK(pruned_leaves < plain_leaves);
 }
