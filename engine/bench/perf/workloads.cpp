@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -50,11 +51,10 @@ double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 *
 WorkloadRun run_workload(const std::string& binary, const Workload& workload) {
   const std::string what = "workload " + workload.name + " (" + binary + ")";
   if (!std::filesystem::is_regular_file(binary)) throw Error(what + ": no such binary");
-  char output_template[] = "/tmp/haptic-workload-XXXXXX";
-  const int output_fd = mkstemp(output_template);
+  std::string output_file = (std::filesystem::temp_directory_path() / "haptic-workload-XXXXXX").string();
+  const int output_fd = mkstemp(output_file.data());
   if (output_fd < 0) throw Error(what + ": cannot create a file for its output: " + std::strerror(errno));
   close(output_fd);
-  const std::string output_file = output_template;
 
   std::vector<std::string> args{binary};
   args.insert(args.end(), workload.args.begin(), workload.args.end());
