@@ -118,51 +118,9 @@ class AabbTree {
 // tests a leaf and may lower the bound.
 template <class Key, class Visit>
 void AabbTree::best_first(double& bound, Key&& key, Visit&& visit) const noexcept {
-  if (nodes_.empty()) return;
-  struct Entry {
-    std::uint32_t node;
-    double key;
-  };
-  Entry stack[96];  // depth is bounded by the median split: log2(n) + 1
-  int sp = 0;
-  double k;
-  if (!key(nodes_[0], bound, k)) return;
-  std::uint32_t i = 0;
-  for (;;) {
-    const Node& n = nodes_[i];
-    bool next = false;
-    if (n.count > 0) {
-      visit(n.index, n.count, bound);
-    } else {
-      const std::uint32_t l = i + 1, r = n.index;
-      double kl, kr;
-      const bool hl = key(nodes_[l], bound, kl);
-      const bool hr = key(nodes_[r], bound, kr);
-      if (hl && hr) {
-        if (kl <= kr) {
-          stack[sp++] = {r, kr};
-          i = l;
-        } else {
-          stack[sp++] = {l, kl};
-          i = r;
-        }
-        next = true;
-      } else if (hl || hr) {
-        i = hl ? l : r;
-        next = true;
-      }
-    }
-    if (next) continue;
-    // Pop the nearest pending node that can still beat the bound.
-    for (;;) {
-      if (sp == 0) return;
-      const Entry e = stack[--sp];
-      if (e.key < bound) {
-        i = e.node;
-        break;
-      }
-    }
-  }
+  // best_first_pruned from the root with no node pruned: the same descent.
+  best_first_pruned(
+      bound, [&](const Node& n, double b, double& k) { return key(n, b, k) ? kHit : kMiss; }, visit, 0);
 }
 
 template <class Key, class Visit>
