@@ -107,7 +107,7 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
     const bool bounce = !fresh && s.lingering;
     if ((fresh || bounce) && e < 0.0) {
       // A reported contact not yet inside: nothing to start.
-      if (fresh) ContactSlots<State>::release(*slot);
+      if (fresh) slots_.release(*slot);
       continue;
     }
     s.normal = c.normal_world;
@@ -136,7 +136,7 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
     State& s = slot.state;
     if (s.lingering) {
       if (in.time_s - s.left_at_s > p_.free_space_time_s) {
-        ContactSlots<State>::release(slot);
+        slots_.release(slot);
         return;
       }
       if (!s.resumable) return;
@@ -184,7 +184,7 @@ Eigen::Vector3d SfaStabilizer::compute(const TickInput& in) noexcept {
       s.left_at_s = in.time_s;
       return;
     }
-    ContactSlots<State>::release(slot);
+    slots_.release(slot);
   });
   std::size_t touching = 0;
   slots_.for_each_active([&](const auto& slot) { touching += slot.state.lingering ? 0 : 1; });

@@ -38,7 +38,7 @@ Eigen::Vector3d VirtualCouplingStabilizer::compute(const TickInput& in) noexcept
       values_[2] = f;
     }
   }
-  slots_.for_each_unseen([](auto& slot) { stabilizers::ContactSlots<CoupledTool>::release(slot); });
+  slots_.for_each_unseen([this](auto& slot) { slots_.release(slot); });
   values_[4] = static_cast<double>(slots_.active());
   return force;
 }
