@@ -388,10 +388,27 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
       for (std::uint32_t k = first; k < first + count; ++k)
         if (grown_crosses(k, a, u, len, t_best, g)) found = int(k);
     };
-    // The tree's boxes are grown by r; a node whose triangles all lie farther
-    // than r from the segment is skipped.
     if (prune_) {
-      tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best, leaf, start_node(a, a + t_max * u));
+      // The tree's boxes are grown by r; a node whose triangles all lie
+      // farther than r from the segment is skipped.
+      const std::uint32_t start = start_node(a, a + t_max * u);
+      // A long segment (a dive toward the HIP) is first searched over its
+      // first kFirstReach only: few triangles come that near, so most are
+      // rejected at once. A hit well inside that part is the full search's
+      // (see first_pass_margin); anything else runs the full search.
+      const double first = kFirstReach / len;
+      if (t_max * len > 0.5 * r_) {
+        tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best = first, leaf, start);
+        if (found >= 0 && (first - best) * len > first_pass_margin()) {
+          ++first_pass_hits_;
+          finish_grown(a, b, best, g, hit);
+          return true;
+        }
+        best = t_max;
+        found = -1;
+        g = GrownHit{};
+      }
+      tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best, leaf, start);
     } else {
       tree_.segment_query(a, inv, best, leaf);
     }

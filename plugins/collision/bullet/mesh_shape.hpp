@@ -86,6 +86,17 @@ class MeshShape final : public Shape {
   // within 100 m).
   static constexpr double kPruneMargin = 1e-10;
 
+  // m: the first part of a long tree search (intersect_grown), far beyond
+  // first_pass_margin() and the gap a sliding proxy opens over the next
+  // face (d^2 / 2R: 0.06 um for 80 um on a 5 cm sphere).
+  static constexpr double kFirstReach = 1e-5;
+  // m: how far an entry t can lie before the bound t_max and still be
+  // rejected at it: the Newton and lower-bound tests reject up to
+  // kEntryTol (1e-13 m) before it, plus the rounding of the distances.
+  static constexpr double kTieWindow = 2e-13;
+  // Tests: how many tree searches the first pass answered.
+  std::size_t first_pass_hits() const noexcept { return first_pass_hits_; }
+
  private:
   // grown_crosses past the separating-plane rejection (renews the plane).
   bool grown_crosses_near(std::size_t k, const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
@@ -153,6 +164,20 @@ class MeshShape final : public Shape {
   mutable int next_start_ = 0;
   std::uint32_t start_node(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const noexcept;
   bool prune_ = true;
+  // m: a first pass over [0, b) (the full search starts at t_max > b) gives
+  // the full search's hit when that hit lies deeper than this before b.
+  // Both searches visit the same triangles in the same order and take the
+  // same decisions, except near their bounds: a triangle entered at t is
+  // accepted under every bound above t + kTieWindow / len and rejected
+  // under every bound at or below t, and acceptance only grows with the
+  // bound. Until both have accepted one same triangle (after which they
+  // agree), each triangle that only one of them accepts lowers the smaller
+  // of their two bounds by at most one kTieWindow; the first pass's hit W,
+  // accepted there, is accepted by both as long as that smaller bound stays
+  // above t_W + kTieWindow / len, which holds for every triangle count
+  // below this margin / kTieWindow.
+  double first_pass_margin() const noexcept { return double(triangles_.size() + 3) * kTieWindow; }
+  mutable std::size_t first_pass_hits_ = 0;
   // Neighbourhood of each triangle (own tree only): its box grown by r and a
   // margin, and every triangle whose (grown) box meets that region (CSR
   // lists; an empty list = too many, use the tree). A segment inside the

@@ -407,6 +407,69 @@ TEST_CASE("sphere probe: the pruned search gives the plain search's contacts to 
   CHECK(touching > ticks / 2);
 }
 
+TEST_CASE("sphere probe: the first pass of long tree searches gives the full search's contacts to the last bit",
+          "[bullet]") {
+  // A dive toward the HIP (after the proxy slid off a face) is first searched
+  // over its first kFirstReach; a hit found well inside that part is taken
+  // as the full search's. Against the plain search (no pruning, no first
+  // pass) on a 71 x 71 UV sphere, where the neighbourhood lists near the
+  // poles are too long and every dive goes down the tree: slides 1 mm under
+  // the grown surface over the slivers around a pole at 8 and 30 cm/s, with
+  // approaches from 2 cm outside (long searches that hit nothing, so the
+  // full search runs).
+  constexpr double r = 0.001;
+  const auto mesh = uv_sphere(0.05, 71, 71);
+  auto backend = [&](bool prune, const plugins::bullet::MeshShape*& view) {
+    auto shape = std::make_unique<plugins::bullet::MeshShape>(plugins::bullet::Pose{}, mesh, 1.0, false, r);
+    shape->set_pruning(prune);
+    view = shape.get();
+    std::vector<std::unique_ptr<plugins::bullet::Shape>> shapes;
+    shapes.push_back(std::move(shape));
+    return std::make_unique<plugins::bullet::GodObjectBackend>(std::move(shapes),
+                                                               std::vector<Material>{Material{kK, 0.0, 0.0}});
+  };
+  const plugins::bullet::MeshShape *plain_mesh = nullptr, *pruned_mesh = nullptr;
+  auto plain = backend(false, plain_mesh);
+  auto pruned = backend(true, pruned_mesh);
+  const double R = 0.05 + r - 0.001;  // the HIP 1 mm under the grown surface
+  std::vector<Eigen::Vector3d> path;
+  for (double speed : {0.08, 0.3}) {
+    // Great circles passing 2 and 5 degrees from the pole (y axis).
+    for (double miss : {0.035, 0.087}) {
+      const Eigen::Vector3d e1 = Eigen::Vector3d(std::sin(miss), std::cos(miss), 0.0);
+      const Eigen::Vector3d e2 = Eigen::Vector3d(0.3, 0.0, 1.0).normalized().cross(e1).normalized();
+      const Eigen::Vector3d start = std::cos(-0.3) * e1 + std::sin(-0.3) * e2;
+      for (int i = 0; i <= 40; ++i) path.push_back((R + 0.02 * (1.0 - i / 40.0)) * start);
+      const int n = int(0.6 * R / (speed / kRate));  // 3 cm of arc
+      for (int i = 0; i < n; ++i) {
+        const double a = -0.3 + 0.6 * i / n;
+        path.push_back(R * (std::cos(a) * e1 + std::sin(a) * e2));
+      }
+      const Eigen::Vector3d end = path.back();
+      for (int i = 0; i <= 40; ++i) path.push_back(end * (1.0 + 0.4 * i / 40.0));  // out again
+    }
+  }
+  Contact a[3], b[3];
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::size_t na = plain->query(path[i], a), nb = pruned->query(path[i], b);
+    INFO("tick " << i);
+    REQUIRE(na == nb);
+    REQUIRE(plain->proxy_position() == pruned->proxy_position());
+    for (std::size_t k = 0; k < na; ++k) {
+      REQUIRE(a[k].point_world_m == b[k].point_world_m);
+      REQUIRE(a[k].normal_world == b[k].normal_world);
+      REQUIRE(a[k].depth_m == b[k].depth_m);
+    }
+    touching += na > 0;
+  }
+  CHECK(touching > path.size() / 2);
+  CHECK(plain_mesh->first_pass_hits() == 0);
+  // The first pass answered a good share of the dives (about a quarter of
+  // the ticks cross onto a neighbouring triangle).
+  CHECK(pruned_mesh->first_pass_hits() > path.size() / 20);
+}
+
 TEST_CASE("sphere probe: own tree and Bullet's BVH give the same contacts", "[bullet]") {
   const auto torus = plugins::bullet::load_mesh(haptic::test::source_dir() / "scenes" / "meshes" / "torus.obj");
   auto own = make_mesh_backend(torus, kK, false, 0.001);
