@@ -397,8 +397,9 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
       // rejected at once. A hit well inside that part is the full search's
       // (see first_pass_margin); anything else runs the full search.
       const double first = kFirstReach / len;
-      if (t_max * len > 0.5 * r_) {
-        tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best = first, leaf, start);
+      if (first < t_max && t_max * len > 0.5 * r_) {
+        best = first;
+        tree_.grown_segment_query(a, inv, u, r_, r_ + kPruneMargin, best, leaf, start);
         if (found >= 0 && (first - best) * len > first_pass_margin()) {
           ++first_pass_hits_;
           finish_grown(a, b, best, g, hit);
