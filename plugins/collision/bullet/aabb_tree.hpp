@@ -182,6 +182,8 @@ void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector
                                    double grow, double reach, double& t_max, Visit&& visit,
                                    std::uint32_t start) const noexcept {
   const double reach2 = reach * reach;
+  // The box of the segment's part [0, bound), renewed when the bound falls.
+  double box_bound = -1.0, smin[3] = {0.0, 0.0, 0.0}, smax[3] = {0.0, 0.0, 0.0};
   best_first_pruned(
       t_max,
       [&](const Node& n, double bound, double& t) {
@@ -192,12 +194,18 @@ void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector
         } else if (!enter(n, a, inv, bound, t)) {
           return kMiss;
         }
+        if (bound != box_bound) {
+          box_bound = bound;
+          for (int i = 0; i < 3; ++i) {
+            const double b = a[i] + bound * u[i];
+            smin[i] = a[i] < b ? a[i] : b;
+            smax[i] = a[i] < b ? b : a[i];
+          }
+        }
         // Squared distance between the segment's box and the node's core box.
         double g2 = 0.0;
         for (int i = 0; i < 3; ++i) {
-          const double b = a[i] + bound * u[i];
-          const double smin = a[i] < b ? a[i] : b, smax = a[i] < b ? b : a[i];
-          const double below = double(n.lo[i]) + grow - smax, above = smin - (double(n.hi[i]) - grow);
+          const double below = double(n.lo[i]) + grow - smax[i], above = smin[i] - (double(n.hi[i]) - grow);
           const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
           g2 += g * g;
         }
