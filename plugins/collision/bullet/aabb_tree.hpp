@@ -198,14 +198,17 @@ void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector
           box_bound = bound;
           for (int i = 0; i < 3; ++i) {
             const double b = a[i] + bound * u[i];
-            smin[i] = a[i] < b ? a[i] : b;
-            smax[i] = a[i] < b ? b : a[i];
+            // Its bounds moved in by `grow`: their gap to the node's box is
+            // the gap between the segment's box and the node's core box (up
+            // to rounding, ~1e-17 m, far inside the caller's margin).
+            smin[i] = (a[i] < b ? a[i] : b) + grow;
+            smax[i] = (a[i] < b ? b : a[i]) - grow;
           }
         }
         // Squared distance between the segment's box and the node's core box.
         double g2 = 0.0;
         for (int i = 0; i < 3; ++i) {
-          const double below = double(n.lo[i]) + grow - smax[i], above = smin[i] - (double(n.hi[i]) - grow);
+          const double below = double(n.lo[i]) - smax[i], above = smin[i] - double(n.hi[i]);
           const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
           g2 += g * g;
         }
