@@ -56,6 +56,10 @@ class AabbTree {
   // (a superset of the items whose own boxes do; the caller filters).
   template <class Visit>
   void box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const;
+  // The same without allocating, by leaves in tree order: visit(first,
+  // count) returns false to stop, and then so does leaf_box_query.
+  template <class Visit>
+  bool leaf_box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const noexcept;
 
   // Visits every leaf whose box is nearer to x than sqrt(best_d2), nearest
   // box first. visit(first, count, best_d2) tests the items and lowers
@@ -256,6 +260,28 @@ void AabbTree::nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& 
       visit);
 }
 
+
+template <class Visit>
+bool AabbTree::leaf_box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const noexcept {
+  if (nodes_.empty()) return true;
+  std::uint32_t stack[96];  // depth-first: at most depth + 1 entries
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const std::uint32_t i = stack[--sp];
+    const Node& n = nodes_[i];
+    bool overlap = true;
+    for (int k = 0; k < 3; ++k) overlap = overlap && double(n.lo[k]) <= hi[k] && double(n.hi[k]) >= lo[k];
+    if (!overlap) continue;
+    if (n.count > 0) {
+      if (!visit(n.index, n.count)) return false;
+    } else {
+      stack[sp++] = n.index;
+      stack[sp++] = i + 1;
+    }
+  }
+  return true;
+}
 
 template <class Visit>
 void AabbTree::box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {

@@ -30,6 +30,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // r, and other boxes must stay kStartSlack (m) clear of it, far above the
 // rounding of the slab test.
 constexpr double kStartRoom = 0.3;
+// Slides (segments up to r / 2, r > 0) are first checked against the
+// triangles near them (MeshShape::slide_misses), at most this many.
+constexpr std::size_t kMaxSlideSet = 512;
+constexpr double kSlideRoom = 0.3;  // times r, room around a slide's box
 constexpr double kStartSlack = 1e-9;
 
 }  // namespace
@@ -158,6 +162,7 @@ MeshShape::MeshShape(const Pose& pose, const MeshData& mesh, double scale, bool 
     if (list.size() <= max_near) near_.insert(near_.end(), list.begin(), list.end());
   }
   near_begin_.push_back(std::uint32_t(near_.size()));
+  if (r_ > 0.0) slide_set_.resize(kMaxSlideSet);
 }
 
 MeshShape::~MeshShape() = default;
@@ -389,6 +394,7 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
         if (grown_crosses(k, a, u, len, t_best, g)) found = int(k);
     };
     if (prune_) {
+      if (!(t_max * len > 0.5 * r_) && slide_misses(a, u, len, t_max)) return false;
       // The tree's boxes are grown by r; a node whose triangles all lie
       // farther than r from the segment is skipped.
       const std::uint32_t start = start_node(a, a + t_max * u);
@@ -416,6 +422,32 @@ bool MeshShape::intersect_grown(const Eigen::Vector3d& a, const Eigen::Vector3d&
   }
   if (found < 0) return false;
   finish_grown(a, b, best, g, hit);
+  return true;
+}
+
+bool MeshShape::slide_misses(const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len,
+                             double t_max) const noexcept {
+  const Eigen::Vector3d e = a + t_max * u;
+  const Eigen::Vector3d lo = a.cwiseMin(e), hi = a.cwiseMax(e);
+  StartNode& box = slide_box_;
+  if (!((box.lo.array() <= lo.array()).all() && (hi.array() <= box.hi.array()).all())) {
+    // A new set around the segment, with room for the next ticks' slides.
+    box.lo = lo.array() - kSlideRoom * r_;
+    box.hi = hi.array() + kSlideRoom * r_;
+    slide_count_ = 0;
+    box.node = tree_.leaf_box_query(box.lo, box.hi, [&](std::uint32_t first, std::uint32_t count) {
+      if (slide_count_ + count > slide_set_.size()) return false;
+      for (std::uint32_t k = first; k < first + count; ++k) slide_set_[slide_count_++] = k;
+      return true;
+    }) ? 1u : 0u;
+  }
+  if (box.node == 0) return false;  // too many triangles near: the tree
+  GrownHit g;
+  for (std::size_t i = 0; i < slide_count_; ++i) {
+    double best = t_max;
+    if (grown_crosses(slide_set_[i], a, u, len, best, g)) return false;
+  }
+  ++slide_misses_proved_;
   return true;
 }
 

@@ -94,8 +94,10 @@ class MeshShape final : public Shape {
   // rejected at it: the Newton and lower-bound tests reject up to
   // kEntryTol (1e-13 m) before it, plus the rounding of the distances.
   static constexpr double kTieWindow = 2e-13;
-  // Tests: how many tree searches the first pass answered.
+  // Tests: how many tree searches the first pass answered, and how many
+  // slides the set near them proved free.
   std::size_t first_pass_hits() const noexcept { return first_pass_hits_; }
+  std::size_t slide_misses_proved() const noexcept { return slide_misses_proved_; }
 
  private:
   // grown_crosses past the separating-plane rejection (renews the plane).
@@ -163,6 +165,19 @@ class MeshShape final : public Shape {
   mutable StartNode starts_[2];
   mutable int next_start_ = 0;
   std::uint32_t start_node(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const noexcept;
+  // r > 0, own tree: every triangle of the leaves whose boxes meet a box
+  // around the last slides (at most kMaxSlideSet, else none), to prove that
+  // a slide enters nothing (slide_misses).
+  mutable StartNode slide_box_;  // its box; node = 1 if the set is complete
+  mutable std::vector<std::uint32_t> slide_set_;
+  mutable std::size_t slide_count_ = 0;
+  mutable std::size_t slide_misses_proved_ = 0;
+  // Whether a + t u, t in [0, t_max), surely enters no grown triangle: each
+  // one that could (its grown box meets the segment's box) is in the set
+  // and rejects the segment under the bound t_max. Then the tree search
+  // finds nothing either (nothing lowers its bound, and a triangle rejected
+  // under t_max is rejected under it); false: search the tree.
+  bool slide_misses(const Eigen::Vector3d& a, const Eigen::Vector3d& u, double len, double t_max) const noexcept;
   bool prune_ = true;
   // m: a first pass over [0, b) (the full search starts at t_max > b) gives
   // the full search's hit when that hit lies deeper than this before b.

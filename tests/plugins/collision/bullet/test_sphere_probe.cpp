@@ -407,16 +407,17 @@ TEST_CASE("sphere probe: the pruned search gives the plain search's contacts to 
   CHECK(touching > ticks / 2);
 }
 
-TEST_CASE("sphere probe: the first pass of long tree searches gives the full search's contacts to the last bit",
+TEST_CASE("sphere probe: the first pass of dives and the set near slides give the full search's contacts to the last bit",
           "[bullet]") {
   // A dive toward the HIP (after the proxy slid off a face) is first searched
   // over its first kFirstReach; a hit found well inside that part is taken
-  // as the full search's. Against the plain search (no pruning, no first
-  // pass) on a 71 x 71 UV sphere, where the neighbourhood lists near the
-  // poles are too long and every dive goes down the tree: slides 1 mm under
-  // the grown surface over the slivers around a pole at 8 and 30 cm/s, with
-  // approaches from 2 cm outside (long searches that hit nothing, so the
-  // full search runs).
+  // as the full search's. A slide is first tested against the triangles
+  // near it; if none is entered, the tree is not searched. Against the plain
+  // search (no pruning, no first pass, no set) on a 71 x 71 UV sphere, where
+  // the neighbourhood lists near the poles are too long and the searches go
+  // down the tree: slides 1 mm under the grown surface over the slivers
+  // around a pole at 8 and 30 cm/s, with approaches from 2 cm outside (long
+  // searches that hit nothing, so the full search runs).
   constexpr double r = 0.001;
   const auto mesh = uv_sphere(0.05, 71, 71);
   auto backend = [&](bool prune, const plugins::bullet::MeshShape*& view) {
@@ -465,6 +466,8 @@ TEST_CASE("sphere probe: the first pass of long tree searches gives the full sea
   }
   CHECK(touching > path.size() / 2);
   CHECK(plain_mesh->first_pass_hits() == 0);
+  CHECK(plain_mesh->slide_misses_proved() == 0);
+  CHECK(pruned_mesh->slide_misses_proved() > path.size() / 20);
   // The first pass answered a good share of the dives (about a quarter of
   // the ticks cross onto a neighbouring triangle).
   CHECK(pruned_mesh->first_pass_hits() > path.size() / 20);
