@@ -56,6 +56,10 @@ class AabbTree {
   // (a superset of the items whose own boxes do; the caller filters).
   template <class Visit>
   void box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const;
+  // The same without allocating, by leaves in tree order: visit(first,
+  // count) returns false to stop, and then so does leaf_box_query.
+  template <class Visit>
+  bool leaf_box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const noexcept;
 
   // Visits every leaf whose box is nearer to x than sqrt(best_d2), nearest
   // box first. visit(first, count, best_d2) tests the items and lowers
@@ -182,6 +186,8 @@ void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector
                                    double grow, double reach, double& t_max, Visit&& visit,
                                    std::uint32_t start) const noexcept {
   const double reach2 = reach * reach;
+  // The box of the segment's part [0, bound), renewed when the bound falls.
+  double box_bound = -1.0, smin[3] = {0.0, 0.0, 0.0}, smax[3] = {0.0, 0.0, 0.0};
   best_first_pruned(
       t_max,
       [&](const Node& n, double bound, double& t) {
@@ -192,12 +198,21 @@ void AabbTree::grown_segment_query(const Eigen::Vector3d& a, const Eigen::Vector
         } else if (!enter(n, a, inv, bound, t)) {
           return kMiss;
         }
+        if (bound != box_bound) {
+          box_bound = bound;
+          for (int i = 0; i < 3; ++i) {
+            const double b = a[i] + bound * u[i];
+            // Its bounds moved in by `grow`: their gap to the node's box is
+            // the gap between the segment's box and the node's core box (up
+            // to rounding, ~1e-17 m, far inside the caller's margin).
+            smin[i] = (a[i] < b ? a[i] : b) + grow;
+            smax[i] = (a[i] < b ? b : a[i]) - grow;
+          }
+        }
         // Squared distance between the segment's box and the node's core box.
         double g2 = 0.0;
         for (int i = 0; i < 3; ++i) {
-          const double b = a[i] + bound * u[i];
-          const double smin = a[i] < b ? a[i] : b, smax = a[i] < b ? b : a[i];
-          const double below = double(n.lo[i]) + grow - smax, above = smin - (double(n.hi[i]) - grow);
+          const double below = double(n.lo[i]) - smax[i], above = smin[i] - double(n.hi[i]);
           const double g = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
           g2 += g * g;
         }
@@ -245,6 +260,28 @@ void AabbTree::nearest_query(const Eigen::Vector3d& x, double& best_d2, Visit&& 
       visit);
 }
 
+
+template <class Visit>
+bool AabbTree::leaf_box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const noexcept {
+  if (nodes_.empty()) return true;
+  std::uint32_t stack[96];  // depth-first: at most depth + 1 entries
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const std::uint32_t i = stack[--sp];
+    const Node& n = nodes_[i];
+    bool overlap = true;
+    for (int k = 0; k < 3; ++k) overlap = overlap && double(n.lo[k]) <= hi[k] && double(n.hi[k]) >= lo[k];
+    if (!overlap) continue;
+    if (n.count > 0) {
+      if (!visit(n.index, n.count)) return false;
+    } else {
+      stack[sp++] = n.index;
+      stack[sp++] = i + 1;
+    }
+  }
+  return true;
+}
 
 template <class Visit>
 void AabbTree::box_query(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
