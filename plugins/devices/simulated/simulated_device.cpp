@@ -133,7 +133,9 @@ void SimulatedDevice::advance(double dt_s) noexcept {
   if (n > limit) u *= limit / n;
   applied_ = u;
 
-  if (hand_)
+  if (hand_ && dof_ == 3)
+    advance_dynamic<HandOperator, 3>(hand_, dt_s);
+  else if (hand_)
     advance_dynamic(hand_, dt_s);
   else if (op_ && op_->prescribes_motion())
     advance_prescribed(dt_s);
@@ -146,8 +148,9 @@ void SimulatedDevice::advance(double dt_s) noexcept {
   sensor_.sample(x_, dt_s);
 }
 
-template <class Op>
+template <class Op, int Dof>
 void SimulatedDevice::advance_dynamic(Op* op, double dt_s) noexcept {
+  const int dof = Dof > 0 ? Dof : dof_;
   const int n = params_.substeps;
   const double h = dt_s / n;
   if (axes_[0].step_s() != h)
@@ -169,7 +172,7 @@ void SimulatedDevice::advance_dynamic(Op* op, double dt_s) noexcept {
       op->step(t, h, x, v);
       held = op->held_force(t, h, x, v);
     }
-    for (int a = 0; a < dof_; ++a) {
+    for (int a = 0; a < dof; ++a) {
       AxisState s{x[a], v[a]};
       const AxisStep w = axes_[a].advance(s, applied[a] + held[a], h);
       const double dx = s.x_m - x[a];

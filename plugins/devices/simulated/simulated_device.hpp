@@ -98,7 +98,9 @@ class SimulatedDevice final : public Device, public Simulation {
   // The substeps under the operator `op` (may be null): instantiated for the
   // hand (HandOperator, final), so that its per-substep calls are direct and
   // inline, and for any other operator through the interface.
-  template <class Op>
+  // Dof > 0: the actuated axes known at compile time (3, the common case),
+  // so that the axis loop unrolls; else dof_.
+  template <class Op, int Dof = 0>
   void advance_dynamic(Op* op, double dt_s) noexcept;
   void advance_prescribed(double dt_s) noexcept;
   // The workspace's end stop on `axis` after a substep that ended at s,
