@@ -135,6 +135,8 @@ void SimulatedDevice::advance(double dt_s) noexcept {
 
   if (hand_ && dof_ == 3)
     advance_dynamic<HandOperator, 3>(hand_, dt_s);
+  else if (hand_ && dof_ == 2)
+    advance_dynamic<HandOperator, 2>(hand_, dt_s);
   else if (hand_)
     advance_dynamic(hand_, dt_s);
   else if (op_ && op_->prescribes_motion())

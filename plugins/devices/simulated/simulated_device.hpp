@@ -98,8 +98,8 @@ class SimulatedDevice final : public Device, public Simulation {
   // The substeps under the operator `op` (may be null): instantiated for the
   // hand (HandOperator, final), so that its per-substep calls are direct and
   // inline, and for any other operator through the interface.
-  // Dof > 0: the actuated axes known at compile time (3, the common case),
-  // so that the axis loop unrolls; else dof_.
+  // Dof > 0: the actuated axes known at compile time (for a hand on 3 or 2
+  // axes), so that the axis loop unrolls; else dof_.
   template <class Op, int Dof = 0>
   void advance_dynamic(Op* op, double dt_s) noexcept;
   void advance_prescribed(double dt_s) noexcept;
