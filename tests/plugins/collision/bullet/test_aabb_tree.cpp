@@ -54,26 +54,37 @@ Visit run(const std::vector<Ball>& balls, const std::vector<int>& order, const E
   return v;
 }
 
+// 3000 balls of 0.05-0.5 mm on a 2 cm sphere (about a mesh's density), in
+// a tree of the caller's boxes: each ball's box grown by r and 1e-9 m, as the mesh's.
+struct Scatter {
+  std::vector<Ball> balls;
+  AabbTree tree;
+  std::vector<int> order;
+};
+Scatter scatter(std::mt19937_64& rng, std::uniform_real_distribution<double>& u) {
+  Scatter s;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Ball b{0.02 * d, 5e-5 + 4.5e-4 * (0.5 + 0.5 * u(rng))};
+    s.balls.push_back(b);
+    const Eigen::Vector3d g = Eigen::Vector3d::Constant(b.radius + kR + 1e-9);
+    boxes.emplace_back(b.c - g, b.c + g);
+  }
+  s.tree.build(boxes, s.order, 4);
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("AABB tree: the pruned grown query, also from a local root, accepts exactly what the plain one does",
           "[bullet]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  // 3000 balls of 0.05-0.5 mm on a 2 cm sphere (about a mesh's density).
-  std::vector<Ball> balls;
-  std::vector<Eigen::AlignedBox3d> boxes;
-  for (int i = 0; i < 3000; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
-    const Ball b{0.02 * d, 5e-5 + 4.5e-4 * (0.5 + 0.5 * u(rng))};
-    balls.push_back(b);
-    // The caller's boxes: the item's box grown by r and 1e-9 m, as the mesh's.
-    const Eigen::Vector3d g = Eigen::Vector3d::Constant(b.radius + kR + 1e-9);
-    boxes.emplace_back(b.c - g, b.c + g);
-  }
-  AabbTree tree;
-  std::vector<int> order;
-  tree.build(boxes, order, 4);
+  Scatter s = scatter(rng, u);
+  const std::vector<Ball>& balls = s.balls;
+  const AabbTree& tree = s.tree;
+  const std::vector<int>& order = s.order;
   int plain_leaves = 0, pruned_leaves = 0, hits = 0, deep_starts = 0;
   for (int q = 0; q < 1500; ++q) {
     // Segments from just outside the grown surface: short slides, long dives
@@ -139,17 +150,10 @@ TEST_CASE("AABB tree: the pruned grown nearest query finds what the plain one do
           "[bullet]") {
   std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Ball> balls;
-  std::vector<Eigen::AlignedBox3d> boxes;
-  for (int i = 0; i < 3000; ++i) {
-    const Ball b{0.02 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), 5e-5 + 4.5e-4 * (0.5 + 0.5 * u(rng))};
-    balls.push_back(b);
-    const Eigen::Vector3d g = Eigen::Vector3d::Constant(b.radius + kR + 1e-9);
-    boxes.emplace_back(b.c - g, b.c + g);
-  }
-  AabbTree tree;
-  std::vector<int> order;
-  tree.build(boxes, order, 4);
+  Scatter s = scatter(rng, u);
+  const std::vector<Ball>& balls = s.balls;
+  const AabbTree& tree = s.tree;
+  const std::vector<int>& order = s.order;
   int plain_leaves = 0, pruned_leaves = 0;
   for (int q = 0; q < 1500; ++q) {
     const Eigen::Vector3d x = (0.02 + 3e-3 * u(rng)) * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
